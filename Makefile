@@ -1,0 +1,78 @@
+# parasol — build, demo, test. Out-of-tree objects in build/.
+#   make            build build/parasol (and the static library the tests link)
+#   make demo       install missing Debian packages (as root), build, run the study's airbag
+#   make test       build and run the whole suite (tests/run_tests.sh)
+#   knobs: DEBUG=1 (-O0), ASAN=1 (address+undefined sanitizers), PEDANTIC=1 (-Werror)
+CC      ?= mpicc
+ifeq ($(CC),cc)
+CC      := mpicc
+endif
+BUILD   ?= build
+HYPRE_INC ?= /usr/include/hypre
+CFLAGS  ?= -O2 -g
+CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -fopenmp -MMD -MP -I$(HYPRE_INC)
+LDLIBS  += -lmetis -lhwloc -lHYPRE -lm
+LDFLAGS += -fopenmp
+ifeq ($(DEBUG),1)
+CFLAGS  += -O0
+endif
+ifeq ($(ASAN),1)
+CFLAGS  += -fsanitize=address,undefined -fno-omit-frame-pointer
+LDFLAGS += -fsanitize=address,undefined
+BUILD   := build-asan
+endif
+ifeq ($(PEDANTIC),1)
+CFLAGS  += -Werror
+endif
+
+LIB_SRC  := $(filter-out src/main.c,$(wildcard src/*.c)) $(wildcard src/scenes/*.c) \
+            $(wildcard kernels/*.c) $(wildcard balance/*.c)
+LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC := $(wildcard tests/t*.c)
+TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+BENCH_SRC := $(wildcard experiments/*/*.c)
+BENCH_BIN := $(patsubst experiments/%.c,$(BUILD)/experiments/%,$(BENCH_SRC))
+LIB      := $(BUILD)/libparasol.a
+PARASOL  := $(BUILD)/parasol
+
+.PHONY: all demo test test-bins experiments fuzz clean deps
+all: $(PARASOL) $(TEST_BIN) $(BENCH_BIN)
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -c $< -o $@
+
+$(LIB): $(LIB_OBJ)
+	@mkdir -p $(dir $@)
+	rm -f $@ && ar rcs $@ $^
+
+$(PARASOL): $(BUILD)/src/main.o $(LIB)
+	$(CC) $(LDFLAGS) -o $@ $^ $(LDLIBS)
+
+$(BUILD)/tests/%: tests/%.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -o $@ $< $(LIB) $(LDFLAGS) $(LDLIBS)
+
+$(BUILD)/experiments/%: experiments/%.c $(LIB)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -o $@ $< $(LIB) $(LDFLAGS) $(LDLIBS)
+
+# Install what a fresh Debian 12 machine lacks (only as root; otherwise just say what is missing).
+deps:
+	@sh tools/install-deps.sh
+
+demo: deps
+	$(MAKE) $(PARASOL)
+	sh tools/demo.sh $(PARASOL)
+
+test: deps
+	$(MAKE) all
+	BUILD=$(BUILD) sh tests/run_tests.sh
+
+experiments: all
+	@for d in experiments/*/; do [ -x $$d/run.sh ] && echo "== $$d" && $$d/run.sh; done; true
+
+clean:
+	rm -rf build build-asan
+
+-include $(LIB_OBJ:.o=.d) $(BUILD)/src/main.d

@@ -1,0 +1,104 @@
+/* kernel.h: the element kernels — pure functions on element-local arrays.
+ *
+ * No MPI, no OpenMP pragmas, no allocation, no printing, no globals. Every array is
+ * element-local, node-major: X[3*a + i] is coordinate i of element node a (reference
+ * configuration), u the displacement, v the velocity. A kernel returns KERN_OK or a reason.
+ *
+ * Sign conventions (the driver relies on them):
+ *   - r      internal force vector R(u) (the element's resisting force; equilibrium is R = P).
+ *   - K      tangent: K = dR/du (material + geometric), row-major, (3n)x(3n).
+ *   - f      external force P; Kl = -dP/du "load stiffness", so K_T = K + Kl.
+ *   - Cd     -dP/dv for velocity-dependent loads (drag): enters K_eff like damping.
+ */
+#ifndef PARASOL_KERNEL_H
+#define PARASOL_KERNEL_H
+
+#include "../src/types.h"
+
+/* Element types, in the order blocks are stored and reported. */
+enum { ELEM_M3D3 = 0, ELEM_M3D4, ELEM_M3D9, ELEM_T3D2, ELEM_MASS, ELEM_NTYPES };
+
+/* Reasons (not errors: the time loop reacts to them). */
+enum {
+  KERN_OK = 0,
+  KERN_INVERTED = 1,   /* non-positive reference Jacobian or zero reference length */
+  KERN_NONFINITE = 2   /* NaN/Inf met in the input state */
+};
+
+/* Wrinkling state per Gauss point (stored as unsigned char). */
+enum { WRINKLE_TAUT = 0, WRINKLE_WRINKLED = 1, WRINKLE_SLACK = 2 };
+
+#define KERN_MAX_NODES 9
+#define KERN_MAX_GP 9
+#define KERN_MAX_DOF 27
+
+int kernel_nnode(int type);       /* 3, 4, 9, 2, 1 */
+int kernel_ngauss(int type);      /* membranes: 1, 4, 9; others 0 */
+const char *kernel_name(int type);/* "M3D3", ... */
+int kernel_type_from_name(const char *abaqus_name); /* -1 if unknown (case-insensitive) */
+
+/* ---- membranes (M3D3, M3D4, M3D9), total Lagrangian SVK plane stress ---- */
+typedef struct {
+  real E, nu;       /* isotropic elasticity */
+  real t;           /* reference thickness */
+  real rho;         /* mass density (mass per volume) */
+  int wrinkle;      /* 1: tension-field wrinkling model (*NO COMPRESSION) */
+} membrane_sec;
+
+/* Internal force and (optionally) tangent of one membrane element.
+ *   type     ELEM_M3D3 | ELEM_M3D4 | ELEM_M3D9
+ *   X[3n], u[3n]   reference coordinates, displacement
+ *   sigma0   isotropic prestress (2nd Piola-Kirchhoff, added to S), 0 for none
+ *   r[3n]    out: internal force
+ *   K[(3n)^2] out: tangent dR/du, row-major (NULL: skip)
+ *   wstate[ngp] out: wrinkle state per Gauss point (NULL: skip; untouched if wrinkle is off) */
+int membrane_force_elem(int type, const real *X, const real *u, const membrane_sec *s,
+                        real sigma0, real *r, real *K, unsigned char *wstate);
+
+/* Green-Lagrange strain and 2nd P-K stress (membrane stress times 1, i.e. per unit
+ * reference thickness NOT multiplied by t) at each Gauss point, in the local frame
+ * (components 11, 22, 12; strain as tensor component E12, not engineering shear).
+ *   Eg[3*ngp], Sg[3*ngp] out (either may be NULL); wstate[ngp] out (may be NULL)
+ *   principal[2*ngp] out: principal values of S (major, minor) (may be NULL) */
+int membrane_stress_elem(int type, const real *X, const real *u, const membrane_sec *s,
+                         real sigma0, real *Eg, real *Sg, real *principal,
+                         unsigned char *wstate);
+
+/* Reference area of a membrane element (sum over Gauss points of detJ * w). */
+real membrane_area_elem(int type, const real *X);
+
+/* ---- cable (T3D2) ---- */
+typedef struct {
+  real E, A;        /* modulus, reference cross-section area */
+  real rho;         /* mass density */
+  int tension_only; /* 1: slack when the Green strain is negative (*NO COMPRESSION) */
+} cable_sec;
+
+/* X[6], u[6]; r[6] internal force; K[36] tangent (NULL: skip); *slack out 0/1 (NULL: skip).
+ * Force N = E A Eg (l/L) along the current chord, Eg = (l^2 - L^2)/(2 L^2). */
+int cable_force_elem(const real *X, const real *u, const cable_sec *s, real *r, real *K,
+                     int *slack);
+
+/* ---- mass ---- */
+/* Lumped (row-sum) nodal masses m[n] of an element. For MASS elements *mass is the
+ * point mass; for membranes rho*t*area, for cables rho*A*L, shared with the consistent
+ * matrix's row sums. section_value: thickness (membrane), area (cable), mass (MASS). */
+int mass_lumped_elem(int type, const real *X, real rho, real section_value, real *m);
+/* Consistent scalar mass matrix mc[n*n] (the same block for each of the 3 directions). */
+int mass_consistent_elem(int type, const real *X, real rho, real section_value, real *mc);
+
+/* ---- loads ---- */
+/* Follower pressure on a membrane: f = -p * n da integrated over the CURRENT surface,
+ * n the normal by the node order (right hand: (x,1 x x,2)). Positive p acts against
+ * the normal (Abaqus). f[3n] out; Kl[(3n)^2] out = -df/du (NULL: skip), not symmetric. */
+int pressure_force_elem(int type, const real *X, const real *u, real p, real *f, real *Kl);
+
+/* Gravity: f[3n] = m_a * g (per node, from the lumped masses m[n]). */
+void gravity_force_elem(int nnode, const real *m, const real g[3], real *f);
+
+/* Line drag on a cable: f = -c (v - v_air) per unit REFERENCE length, lumped half to
+ * each node. X[6], v[6]; f[6] out; Cd[36] out = -df/dv (NULL: skip). */
+int drag_force_elem(const real *X, const real *v, real c, const real vair[3], real *f,
+                    real *Cd);
+
+#endif

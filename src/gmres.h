@@ -1,0 +1,42 @@
+/* gmres.h: restarted, right-preconditioned GMRES(m) with modified Gram-Schmidt on an
+ * abstract distributed operator (vectors are system-mode, n local entries per rank). */
+#ifndef PARASOL_GMRES_H
+#define PARASOL_GMRES_H
+
+#include "types.h"
+
+typedef struct {
+  lidx n;                                                      /* local length */
+  void (*apply)(void *ctx, const real *x, real *y);            /* y = A x */
+  void (*precond)(void *ctx, const real *x, real *y);          /* y = M^-1 x (NULL: identity) */
+  /* global dot products: out[k] = sum over ranks of <x[k], y[k]>, k < nd (one Allreduce) */
+  void (*dots)(void *ctx, int nd, const real *const *x, const real *const *y, real *out);
+  void *ctx;
+} gmres_op;
+
+/* Reasons, not errors (PETSc's lesson). */
+enum { GMRES_CONVERGED = 0, GMRES_DIVERGED_ITS = 1, GMRES_DIVERGED_BREAKDOWN = 2,
+       GMRES_DIVERGED_NANORINF = 3 };
+
+typedef struct {
+  real rtol;      /* stop when ||b - A x|| <= rtol ||b|| (true, unpreconditioned residual) */
+  real atol;      /* or when ||b - A x|| <= atol */
+  int restart;    /* m */
+  int max_it;     /* total iterations */
+} gmres_opts;
+
+typedef struct {
+  int reason;     /* GMRES_* */
+  int iterations;
+  real rnorm0;    /* ||b - A x0|| */
+  real rnorm;     /* final true residual norm */
+} gmres_result;
+
+/* Solve A x = b, x holds the initial guess on entry. work is scratch owned by the caller
+ * (gmres_work_size(n, m) reals) so a time loop allocates it once. */
+size_t gmres_work_size(lidx n, int restart);
+int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *opt,
+                real *work, gmres_result *res);
+const char *gmres_reason_name(int reason);
+
+#endif

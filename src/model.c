@@ -1,0 +1,138 @@
+/* model.c: life cycle and lookups of the global model. */
+#include "model.h"
+#include "error.h"
+#include "../kernels/kernel.h"
+
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+void model_init(model *m)
+{
+  memset(m, 0, sizeof *m);
+  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT};
+}
+
+static void set_free(set *s, int n)
+{
+  for (int i = 0; i < n; i++) free(s[i].idx);
+  free(s);
+}
+
+void model_destroy(model *m)
+{
+  free(m->node_id); free(m->X);
+  free(m->elem_id); free(m->etype); free(m->eptr); free(m->eind); free(m->esec);
+  free(m->sigma0);
+  free(m->mats); free(m->secs);
+  set_free(m->nsets, m->nnset);
+  set_free(m->elsets, m->nelset);
+  for (int i = 0; i < m->namp; i++) { free(m->amps[i].t); free(m->amps[i].a); }
+  free(m->amps);
+  free(m->bcs); free(m->init_vel); free(m->prints);
+  for (int s = 0; s < m->nstep; s++) {
+    step *st = &m->steps[s];
+    free(st->bcs); free(st->cloads); free(st->dloads); free(st->prints);
+  }
+  free(m->steps);
+  free(m->node_order); free(m->elem_order);
+  model_init(m);
+}
+
+static int find_set(const set *s, int n, const char *name)
+{
+  for (int i = 0; i < n; i++)
+    if (strcasecmp(s[i].name, name) == 0) return i;
+  return -1;
+}
+
+int model_find_nset(const model *m, const char *name) { return find_set(m->nsets, m->nnset, name); }
+int model_find_elset(const model *m, const char *name) { return find_set(m->elsets, m->nelset, name); }
+
+int model_find_material(const model *m, const char *name)
+{
+  for (int i = 0; i < m->nmat; i++)
+    if (strcasecmp(m->mats[i].name, name) == 0) return i;
+  return -1;
+}
+
+int model_find_amplitude(const model *m, const char *name)
+{
+  for (int i = 0; i < m->namp; i++)
+    if (strcasecmp(m->amps[i].name, name) == 0) return i;
+  return -1;
+}
+
+/* qsort has no context argument: sort (id, index) pairs instead. */
+typedef struct { gidx id, idx; } id_pair;
+
+static int id_pair_cmp(const void *a, const void *b)
+{
+  gidx x = ((const id_pair *)a)->id, y = ((const id_pair *)b)->id;
+  return (x > y) - (x < y);
+}
+
+static gidx *sorted_order(const gidx *ids, gidx n)
+{
+  id_pair *p = ps_malloc((size_t)n * sizeof *p);
+  for (gidx i = 0; i < n; i++) p[i] = (id_pair){ids[i], i};
+  qsort(p, (size_t)n, sizeof *p, id_pair_cmp);
+  gidx *order = ps_malloc((size_t)n * sizeof *order);
+  for (gidx i = 0; i < n; i++) order[i] = p[i].idx;
+  free(p);
+  return order;
+}
+
+void model_build_maps(model *m)
+{
+  free(m->node_order); free(m->elem_order);
+  m->node_order = sorted_order(m->node_id, m->nnode);
+  m->elem_order = sorted_order(m->elem_id, m->nelem);
+}
+
+static gidx lookup(const gidx *ids, const gidx *order, gidx n, gidx id)
+{
+  gidx lo = 0, hi = n - 1;
+  while (lo <= hi) {
+    gidx mid = lo + (hi - lo) / 2, v = ids[order[mid]];
+    if (v == id) return order[mid];
+    if (v < id) lo = mid + 1; else hi = mid - 1;
+  }
+  return -1;
+}
+
+gidx model_node_index(const model *m, gidx id) { return lookup(m->node_id, m->node_order, m->nnode, id); }
+gidx model_elem_index(const model *m, gidx id) { return lookup(m->elem_id, m->elem_order, m->nelem, id); }
+
+real model_amplitude(const model *m, int amp, real t)
+{
+  if (amp < 0) return 1.0;
+  const amplitude *a = &m->amps[amp];
+  if (a->n == 0) return 1.0;
+  if (t <= a->t[0]) return a->a[0];
+  for (int i = 1; i < a->n; i++)
+    if (t <= a->t[i]) {
+      real w = (t - a->t[i - 1]) / (a->t[i] - a->t[i - 1]);
+      return a->a[i - 1] + w * (a->a[i] - a->a[i - 1]);
+    }
+  return a->a[a->n - 1];
+}
+
+solver_opts model_solver_opts(const model *m, int s)
+{
+  const solver_opts def = {1e-6, 20, 1e-8, 30, 2000, PRECOND_JACOBI};
+  const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
+  solver_opts o;
+#define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
+  PICK(newton_tol, -1); PICK(max_iter, -1); PICK(gmres_tol, -1); PICK(restart, -1); PICK(max_gmres, -1);
+#undef PICK
+  o.precond = ss->precond != PRECOND_DEFAULT ? ss->precond
+            : (ms->precond != PRECOND_DEFAULT ? ms->precond : def.precond);
+  return o;
+}
+
+void model_type_counts(const model *m, gidx *counts)
+{
+  for (int t = 0; t < ELEM_NTYPES; t++) counts[t] = 0;
+  for (gidx e = 0; e < m->nelem; e++) counts[m->etype[e]]++;
+}

@@ -1,0 +1,145 @@
+/* model.h: the global model as the deck reader builds it on rank 0 (DESIGN §1, §8).
+ *
+ * Everything is 0-based indices into the model's own arrays; deck ids are kept beside
+ * them for messages and output. Elements are a flat list in deck order (balance/ and
+ * METIS want eptr/eind); per-rank element blocks are built from it by decomp.c.
+ */
+#ifndef PARASOL_MODEL_H
+#define PARASOL_MODEL_H
+
+#include "types.h"
+
+#define MODEL_NAME_LEN 80
+
+typedef struct {
+  char name[MODEL_NAME_LEN]; /* as the deck spells it (case kept; compared case-insensitively) */
+  real E, nu;                /* *ELASTIC */
+  real rho;                  /* *DENSITY (mass per volume), 0 if absent */
+  real damping;              /* *DAMPING, ALPHA=d: C = d M, 0 if absent */
+  int has_elastic;
+  int no_compression;        /* *NO COMPRESSION */
+} material;
+
+enum { SEC_MEMBRANE = 0, SEC_SOLID, SEC_MASS };
+
+typedef struct {
+  int kind;       /* SEC_* */
+  int elset;      /* index into model.elsets */
+  int material;   /* index into model.mats, -1 for SEC_MASS */
+  real value;     /* thickness, area or mass */
+  int line;       /* deck line, for messages */
+} section;
+
+typedef struct {
+  char name[MODEL_NAME_LEN];
+  gidx n;
+  gidx *idx;      /* node indices (NSET) or element indices (ELSET), in deck order, unique */
+} set;
+
+typedef struct { gidx node; int dof; real value; } bc;          /* dof 0..2 */
+typedef struct { gidx node; int dof; real value; int amp; } cload; /* amp -1: constant */
+
+enum { DLOAD_P = 0, DLOAD_GRAV, DLOAD_DRAG };
+typedef struct {
+  int kind;       /* DLOAD_* */
+  int elset;      /* index into model.elsets (the reader makes one for a single element id) */
+  real value;     /* p, g or c */
+  real dir[3];    /* GRAV: direction (nx,ny,nz) as given; DRAG: air velocity (default 0) */
+  int amp;        /* -1: constant */
+} dload;
+
+typedef struct {
+  char name[MODEL_NAME_LEN];
+  int n;
+  real *t, *a;    /* piecewise linear, t increasing; constant beyond the ends */
+} amplitude;
+
+enum { PRECOND_DEFAULT = 0, PRECOND_JACOBI, PRECOND_AMG };
+
+/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT) means "not given here". */
+typedef struct {
+  real newton_tol;
+  int max_iter;
+  real gmres_tol;
+  int restart;
+  int max_gmres;
+  int precond;
+} solver_opts;
+
+typedef struct {
+  int nset;       /* index into model.nsets */
+  int freq;       /* every freq steps (>= 1) */
+} node_print;
+
+enum { STEP_DYNAMIC = 0, STEP_STATIC };
+
+typedef struct {
+  int kind;
+  int line;                 /* deck line of *STEP */
+  real alpha;               /* HHT alpha (dynamic), 0 = Newmark */
+  real dt, total;           /* time increment (initial for static), step time */
+  solver_opts solver;
+  gidx nbc; bc *bcs;        /* expanded: one entry per node and dof */
+  gidx ncload; cload *cloads;
+  int ndload; dload *dloads;
+  int output_freq;          /* *OUTPUT, FREQUENCY=n; 0: no frames */
+  int nprint; node_print *prints;
+} step;
+
+typedef struct {
+  char path[512];           /* the deck file, for messages */
+  char heading[256];
+
+  gidx nnode;
+  gidx *node_id;            /* deck id per node */
+  real *X;                  /* 3*nnode reference coordinates */
+
+  gidx nelem;
+  gidx *elem_id;            /* deck id per element */
+  int *etype;               /* ELEM_* (kernels/kernel.h) */
+  gidx *eptr, *eind;        /* CSR connectivity: nodes of element e are eind[eptr[e] .. eptr[e+1]) */
+  int *esec;                /* section index per element */
+  real *sigma0;             /* isotropic membrane prestress per element (0 if none) */
+
+  int nmat; material *mats;
+  int nsec; section *secs;
+  int nnset; set *nsets;
+  int nelset; set *elsets;
+  int namp; amplitude *amps;
+
+  gidx nbc; bc *bcs;        /* model-level *BOUNDARY: apply to every step */
+  gidx niv; bc *init_vel;   /* *INITIAL CONDITIONS, TYPE=VELOCITY (value = velocity) */
+  solver_opts solver;       /* model-level *SOLVER */
+  int output_freq;          /* model-level *OUTPUT (steps may override) */
+  int nprint; node_print *prints; /* model-level *NODE PRINT */
+
+  int nstep; step *steps;
+
+  gidx *node_order, *elem_order; /* indices sorted by deck id (model_build_maps) */
+} model;
+
+void model_init(model *m);
+void model_destroy(model *m);
+
+/* Lookups (case-insensitive names). Return index or -1. */
+int model_find_nset(const model *m, const char *name);
+int model_find_elset(const model *m, const char *name);
+int model_find_material(const model *m, const char *name);
+int model_find_amplitude(const model *m, const char *name);
+/* Node / element index from deck id, or -1 (binary search over a sorted id map built by
+ * model_build_maps; call it once after the nodes/elements are final). */
+void model_build_maps(model *m);
+gidx model_node_index(const model *m, gidx id);
+gidx model_elem_index(const model *m, gidx id);
+
+/* Amplitude value at time t (amp < 0: 1). */
+real model_amplitude(const model *m, int amp, real t);
+
+/* Effective solver options of step s: the step's values, else the model's, else defaults
+ * (Newton tol 1e-6, 20 iterations, GMRES tol 1e-8 relative, restart 30, 2000 iterations). */
+solver_opts model_solver_opts(const model *m, int s);
+
+/* Count of elements of each type (counts[ELEM_NTYPES]). */
+void model_type_counts(const model *m, gidx *counts);
+
+#endif

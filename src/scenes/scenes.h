@@ -1,0 +1,13 @@
+/* scenes.h: deck generators behind `parasol gen NAME [--key value ...]`. */
+#ifndef PARASOL_SCENES_H
+#define PARASOL_SCENES_H
+
+#include <stdio.h>
+
+/* Write the deck of scene `name` to out. argv holds "--key value" pairs (argc entries).
+ * Unknown scene, unknown key or a bad value: message via ps_error, returns PS_EINPUT. */
+int scene_generate(const char *name, int argc, char **argv, FILE *out);
+/* One line per scene and its keys with defaults, for --help. */
+void scene_list(FILE *out);
+
+#endif

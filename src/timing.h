@@ -1,0 +1,79 @@
+/* timing.h: per-phase wall and CPU time, call counts and event counters (DESIGN §7).
+ *
+ * Phases nest: the study's Table 2 rows are the top level; finer phases nest under one
+ * parent and print indented. timing_start/timing_stop keep a stack; CPU time is process
+ * CPU time (all threads). Time spent inside MPI waits is carved out of the CPU time of
+ * every phase on the stack (timing_wait_begin/end, called by comm.c and the reduction
+ * wrappers), so oversubscribed ranks that spin in MPI still report honest compute.
+ */
+#ifndef PARASOL_TIMING_H
+#define PARASOL_TIMING_H
+
+#include <stdio.h>
+#include "types.h"
+
+typedef enum {
+  /* Table 2 rows, in the study's order */
+  PH_SETUP = 0,        /* FE model setup: read, partition, distribute, build blocks */
+  PH_COMM_SETUP,       /* Communication setup: trace construction and checks */
+  PH_NEWMARK,          /* Newmark operation: predictor, kinematic updates (system mode) */
+  PH_MATRICES,         /* Matrices generation and assemblage */
+  PH_GMRES,            /* GMRES solver */
+  PH_CONVERGENCE,      /* Convergence check */
+  PH_IO,               /* Input/output */
+  PH_INIT_ACCEL,       /* Initial acceleration calculation */
+  PH_TOTAL,            /* Total */
+  /* nested phases */
+  PH_MAT_MEMBRANE,     /* under MATRICES: membrane kernels */
+  PH_MAT_CABLE,        /* under MATRICES: cable kernels */
+  PH_MAT_PAYLOAD,      /* under MATRICES: payload / mass terms */
+  PH_MAT_LOADS,        /* under MATRICES: pressure, drag, gravity */
+  PH_MAT_GATHER,       /* under MATRICES: node gather + globalize of F_eff */
+  PH_MAT_ASSEMBLE,     /* under MATRICES: CSR assembly for AMG */
+  PH_GMRES_MATVEC,     /* under GMRES: element-by-element products */
+  PH_GMRES_HALO,       /* under GMRES: localize/globalize */
+  PH_GMRES_REDUCE,     /* under GMRES: Allreduce of dots and norms */
+  PH_GMRES_ORTHO,      /* under GMRES: Gram-Schmidt and vector updates */
+  PH_GMRES_PRECOND,    /* under GMRES: preconditioner apply */
+  PH_GMRES_AMG_SETUP,  /* under GMRES: AMG hierarchy set-up */
+  PH_COUNT
+} phase_id;
+
+typedef enum {
+  CNT_STEPS = 0, CNT_NEWTON, CNT_GMRES, CNT_MESSAGES, CNT_BYTES, CNT_CUTBACKS,
+  CNT_AMG_SETUPS, CNT_ELEM_EVALS, CNT_COUNT
+} count_id;
+
+const char *timing_phase_name(phase_id p);   /* "FE model setup", ... */
+phase_id timing_phase_parent(phase_id p);    /* PH_COUNT for top-level phases */
+
+void timing_reset(void);
+void timing_start(phase_id p);
+void timing_stop(phase_id p);                /* must match the innermost started phase */
+void timing_wait_begin(void);                /* entering an MPI wait (not compute) */
+void timing_wait_end(void);
+void timing_count(count_id c, double n);
+double timing_counter(count_id c);
+double timing_cpu(phase_id p);               /* this rank's CPU seconds so far */
+double timing_wall(phase_id p);
+
+/* Per-thread CPU seconds in the element phase, recorded by the element loops. */
+void timing_thread_cpu(int nthreads, const double *cpu);
+
+/* Run parameters printed with the report and written into the JSON. */
+typedef struct {
+  int ranks, threads, bind;
+  const char *strategy, *precond, *deck;
+  long long nodes, elements, equations;
+  long long elems_by_type[5];
+  double dt; long long steps;
+  /* predicted element-cost share of this rank (0..1), for measured-vs-predicted; <0: none */
+  double predicted_share;
+} timing_info;
+
+/* Collective over MPI_COMM_WORLD: reduce min/avg/max over ranks; rank 0 prints the table
+ * to out (NULL: don't print) and writes JSON to json_path (NULL: don't). Returns 0 or an
+ * error (unwritable JSON file). */
+int timing_report(const timing_info *info, FILE *out, const char *json_path);
+
+#endif

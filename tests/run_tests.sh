@@ -1,0 +1,43 @@
+#!/bin/sh
+# run_tests.sh: run every test in tests/ and print "N passed, N failed".
+#   C tests   build/tests/tNNN_name, from tests/tNNN_name.c. A header line "/* NP: 1 2 4 */"
+#             runs it under mpirun on each of those rank counts (oversubscribed); without it
+#             the test runs once as a plain process.
+#   scripts   tests/tNNN_name.sh, run with PARASOL=build/parasol and BUILD in the environment.
+# Tests are silent on pass; on failure their output is shown. TESTS="t0*" narrows the set.
+BUILD=${BUILD:-build}
+export PARASOL="$PWD/$BUILD/parasol" BUILD
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+export OMP_WAIT_POLICY=PASSIVE OMPI_MCA_btl_vader_single_copy_mechanism=none
+pattern=${TESTS:-t*}
+pass=0; fail=0; failed=""
+log=$(mktemp); trap 'rm -f "$log"' EXIT
+
+run_one() { # name, command...
+  name=$1; shift
+  t0=$(date +%s)
+  if timeout 300 "$@" >"$log" 2>&1; then
+    pass=$((pass + 1)); printf '  ok    %-40s %3ss\n' "$name" $(( $(date +%s) - t0 ))
+  else
+    rc=$?
+    fail=$((fail + 1)); failed="$failed $name"
+    printf '  FAIL  %-40s (exit %s)\n' "$name" "$rc"; sed 's/^/        /' "$log" | tail -40
+  fi
+}
+
+for src in tests/$pattern.c; do
+  [ -f "$src" ] || continue
+  base=$(basename "$src" .c); bin="$BUILD/tests/$base"
+  nps=$(sed -n 's|^/\* *NP: *\([0-9 ]*\) *\*/.*|\1|p' "$src" | head -1)
+  if [ -z "$nps" ]; then
+    run_one "$base" "$bin"
+  else
+    for np in $nps; do run_one "$base[np=$np]" mpirun --oversubscribe -np "$np" "$bin"; done
+  fi
+done
+for sh in tests/$pattern.sh; do
+  [ -f "$sh" ] || continue
+  run_one "$(basename "$sh" .sh)" sh "$sh"
+done
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ] || { echo "failed:$failed"; exit 1; }
