@@ -2,6 +2,8 @@
 #ifndef PARASOL_ERROR_H
 #define PARASOL_ERROR_H
 
+#include <stddef.h>
+
 /* Status codes double as process exit codes where they reach main(). */
 enum {
   PS_OK = 0,
