@@ -1,0 +1,31 @@
+/* vtk.h: VTK XML output — one .vtu piece per rank per frame, a .pvtu per frame (rank 0)
+ * and OUT/run.pvd listing the frames (rank 0). Plain arrays in; no MPI inside. */
+#ifndef PARASOL_VTK_H
+#define PARASOL_VTK_H
+
+#include "types.h"
+
+typedef struct {
+  lidx nnode;            /* local nodes written by this rank (element-mode nodes) */
+  const gidx *node_id;   /* deck id per node (written as a point field "node_id") */
+  const real *X;         /* 3*nnode reference coordinates */
+  const real *u, *v;     /* 3*nnode displacement, velocity */
+  lidx ncell;            /* local elements */
+  const int *cell_type;  /* ELEM_* per cell */
+  const lidx *cell_ptr;  /* ncell+1, CSR into cell_conn */
+  const lidx *cell_conn; /* local node indices, deck node order per element */
+  const gidx *cell_id;   /* deck element id per cell */
+  int rank;              /* written as cell field "rank" */
+  const unsigned char *wrinkle; /* per cell: worst Gauss-point state (0 taut,1 wrinkled,2 slack); NULL: zeros */
+  const real *pstress;   /* 2*ncell: principal 2nd P-K stresses (major, minor), element average; NULL: zeros */
+} vtk_piece;
+
+/* Write OUT/frames/frame-FFFFFF-rRRRR.vtu (this rank's piece). Returns 0 or PS_EINPUT
+ * with a message (unwritable directory, write failure, full disk). */
+int vtk_write_piece(const char *outdir, int frame, const vtk_piece *p);
+/* Rank 0 only: OUT/frames/frame-FFFFFF.pvtu naming nranks pieces. */
+int vtk_write_pvtu(const char *outdir, int frame, int nranks);
+/* Rank 0 only: rewrite OUT/run.pvd with frames 0..nframes-1 at times[]. */
+int vtk_write_pvd(const char *outdir, int nframes, const real *times);
+
+#endif
