@@ -101,4 +101,34 @@ void gravity_force_elem(int nnode, const real *m, const real g[3], real *f);
 int drag_force_elem(const real *X, const real *v, real c, const real vair[3], real *f,
                     real *Cd);
 
+/* ---- additions (kernels/shape.c, wrinkle.c, membrane.c): helpers the kernels share ---- */
+/* Shape functions and their parametric derivatives at the Gauss points of a membrane type.
+ * N, dNxi, dNeta are [ng][nn] row-major (Gauss point major); w[ng] the weights.
+ * Parametric domain: T3 the unit triangle (xi, eta >= 0, xi + eta <= 1; weights sum to 1/2),
+ * Q4/Q9 the square [-1,1]^2. Gauss points, Q4: (-,-),(+,-),(-,+),(+,+); Q9: xi fastest. */
+typedef struct {
+  int nn, ng;
+  const real *N, *dNxi, *dNeta, *w;
+  const real *xi, *eta;   /* the points themselves, [ng] */
+} kernel_rule;
+/* for_mass = 1: the rule used by the consistent mass (T3: 3 points; Q4, Q9: as stiffness).
+ * NULL for a type that is not a membrane. */
+const kernel_rule *kernel_rule_of(int type, int for_mass);
+/* Shape functions at any (xi, eta) of a membrane type: N[nn], dNxi[nn], dNeta[nn]. */
+void kernel_shape_at(int type, real xi, real eta, real *N, real *dNxi, real *dNeta);
+
+/* Plane-stress SVK law with optional tension-field wrinkling at one Gauss point.
+ *   Ev[3] = (E11, E22, 2 E12) Green-Lagrange strain (engineering shear), local frame
+ *   out S[3] = (S11, S22, S12) 2nd P-K stress (per unit thickness), Dt[9] = dS/dEv row-major
+ *   (NULL: skip). Returns WRINKLE_TAUT | WRINKLE_WRINKLED | WRINKLE_SLACK (always TAUT when
+ *   wrinkle == 0). Slack stress and stiffness are WRINKLE_SLACK_ETA times the elastic ones. */
+#define WRINKLE_SLACK_ETA 1e-6
+int wrinkle_stress_point(const real Ev[3], real Emod, real nu, real sigma0, int wrinkle,
+                         real S[3], real *Dt);
+
+/* Straightforward twin of membrane_force_elem (explicit B matrix, shape functions evaluated
+ * from their formulas, full loops): tests compare the two to round-off. */
+int membrane_force_elem_ref(int type, const real *X, const real *u, const membrane_sec *s,
+                            real sigma0, real *r, real *K, unsigned char *wstate);
+
 #endif

@@ -1,0 +1,261 @@
+/* membrane.c: total Lagrangian SVK plane-stress membranes M3D3, M3D4, M3D9 (force, tangent,
+ * Gauss-point strain/stress, reference area), and the straightforward _ref twin.
+ *
+ * At each Gauss point, from the reference tangents G1 = X,xi and G2 = X,eta:
+ *   e1 = G1/|G1|, e2 = n x e1 (n the unit normal),  J = [[|G1|, G2.e1], [0, |G1xG2|/|G1|]]
+ *   B_a = (dN_a/ds1, dN_a/ds2) = (dN_a/dxi, dN_a/deta) J^-1,   F_alpha = sum_a B_a,alpha x_a
+ *   E = (F_alpha . F_beta - delta)/2,  S from wrinkle_stress_point,  dA = |G1 x G2| w
+ *   r_a  = t dA sum S_ab B_a,b F_a
+ *   K_ab = t dA [ Ba^T Dt Bb + (B_a . S B_b) I ]   (material + geometric; symmetric)
+ * with Ba the 3x3 strain-displacement block (rows E11, E22, 2E12; columns x, y, z). */
+#include <math.h>
+#include <string.h>
+#include "kernel.h"
+
+/* relative threshold on |G1 x G2| / (|G1| |G2|) below which the reference is degenerate */
+#define MEMB_DEGEN 1e-12
+
+static inline int all_finite(int n, const real *X, const real *u)
+{
+  real z = 0;
+  for (int i = 0; i < n; i++) z += X[i] * 0 + u[i] * 0; /* NaN iff some value is NaN/Inf */
+  return z == 0;
+}
+
+/* Reference frame at one Gauss point: B1[a], B2[a] local derivatives, returns detJ (<= 0 when
+ * degenerate). */
+static inline __attribute__((always_inline)) real
+frame_point(int nn, const real *X, const real *dx, const real *de, real *B1, real *B2)
+{
+  real g1[3] = {0, 0, 0}, g2[3] = {0, 0, 0};
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) { g1[i] += dx[a] * X[3 * a + i]; g2[i] += de[a] * X[3 * a + i]; }
+  const real nx = g1[1] * g2[2] - g1[2] * g2[1];
+  const real ny = g1[2] * g2[0] - g1[0] * g2[2];
+  const real nz = g1[0] * g2[1] - g1[1] * g2[0];
+  const real n2 = nx * nx + ny * ny + nz * nz;
+  const real g11 = g1[0] * g1[0] + g1[1] * g1[1] + g1[2] * g1[2];
+  const real g22 = g2[0] * g2[0] + g2[1] * g2[1] + g2[2] * g2[2];
+  if (!(n2 > MEMB_DEGEN * MEMB_DEGEN * g11 * g22)) return 0;
+  const real detJ = sqrt(n2), lg1 = sqrt(g11);
+  const real i11 = 1 / lg1;                                   /* 1/j11 */
+  const real j12 = (g1[0] * g2[0] + g1[1] * g2[1] + g1[2] * g2[2]) * i11;
+  const real i22 = lg1 / detJ;                                /* 1/j22 */
+  const real i12 = -j12 * i11 * i22;
+  for (int a = 0; a < nn; a++) { B1[a] = dx[a] * i11; B2[a] = dx[a] * i12 + de[a] * i22; }
+  return detJ;
+}
+
+/* The optimized force/tangent, specialized by the compiler for each (nn, ng). */
+static inline __attribute__((always_inline)) int
+membrane_core(const int nn, const kernel_rule *rule, const real *X, const real *u,
+              const membrane_sec *s, real sigma0, real *r, real *K, unsigned char *wstate)
+{
+  const int nd = 3 * nn, ng = rule->ng;
+  real x[3 * KERN_MAX_NODES];
+  if (!all_finite(nd, X, u)) return KERN_NONFINITE;
+  for (int i = 0; i < nd; i++) { x[i] = X[i] + u[i]; r[i] = 0; }
+  if (K) memset(K, 0, sizeof(real) * nd * nd);
+  for (int g = 0; g < ng; g++) {
+    real B1[KERN_MAX_NODES], B2[KERN_MAX_NODES];
+    const real detJ = frame_point(nn, X, rule->dNxi + g * nn, rule->dNeta + g * nn, B1, B2);
+    if (detJ == 0) return KERN_INVERTED;
+    real F1[3] = {0, 0, 0}, F2[3] = {0, 0, 0};
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) { F1[i] += B1[a] * x[3 * a + i]; F2[i] += B2[a] * x[3 * a + i]; }
+    const real Ev[3] = {0.5 * (F1[0] * F1[0] + F1[1] * F1[1] + F1[2] * F1[2] - 1),
+                        0.5 * (F2[0] * F2[0] + F2[1] * F2[1] + F2[2] * F2[2] - 1),
+                        F1[0] * F2[0] + F1[1] * F2[1] + F1[2] * F2[2]};
+    real S[3], D[9];
+    const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, K ? D : NULL);
+    if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;
+    const real wt = s->t * detJ * rule->w[g];
+    const real s11 = wt * S[0], s22 = wt * S[1], s12 = wt * S[2];
+    /* P_alpha = sum_beta S_alpha,beta F_beta: r_a = B1[a] P1 + B2[a] P2 */
+    real P1[3], P2[3];
+    for (int i = 0; i < 3; i++) { P1[i] = s11 * F1[i] + s12 * F2[i]; P2[i] = s12 * F1[i] + s22 * F2[i]; }
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) r[3 * a + i] += B1[a] * P1[i] + B2[a] * P2[i];
+    if (!K) continue;
+    for (int k = 0; k < 9; k++) D[k] *= wt;
+    /* Per node b: DB_b = D Bb (3x3), Bb rows: B1 F1, B2 F2, B1 F2 + B2 F1. With
+     * D F-products precomputed (DF1_k = D_k0 F1 + D_k2 F2, DF2_k = D_k1 F2 + D_k2 F1),
+     * DB_b[k] = B1[b] DF1_k + B2[b] DF2_k. */
+    real DF1[3][3], DF2[3][3];
+    for (int k = 0; k < 3; k++)
+      for (int j = 0; j < 3; j++) {
+        DF1[k][j] = D[3 * k] * F1[j] + D[3 * k + 2] * F2[j];
+        DF2[k][j] = D[3 * k + 1] * F2[j] + D[3 * k + 2] * F1[j];
+      }
+    /* Ba^T DB_b = (B1[a] F1 ⊗ DB_b[0] + B2[a] F2 ⊗ DB_b[1] + (B1[a] F2 + B2[a] F1) ⊗ DB_b[2]);
+     * regroup: = B1[a] (F1 ⊗ DB0 + F2 ⊗ DB2) + B2[a] (F2 ⊗ DB1 + F1 ⊗ DB2) */
+    for (int b = 0; b < nn; b++) {
+      real DB[3][3];
+      for (int k = 0; k < 3; k++)
+        for (int j = 0; j < 3; j++) DB[k][j] = B1[b] * DF1[k][j] + B2[b] * DF2[k][j];
+      real H1[3][3], H2[3][3]; /* H1 = F1⊗DB0 + F2⊗DB2, H2 = F2⊗DB1 + F1⊗DB2 */
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+          H1[i][j] = F1[i] * DB[0][j] + F2[i] * DB[2][j];
+          H2[i][j] = F2[i] * DB[1][j] + F1[i] * DB[2][j];
+        }
+      const real q1 = s11 * B1[b] + s12 * B2[b], q2 = s12 * B1[b] + s22 * B2[b];
+      for (int a = 0; a <= b; a++) {
+        const real geo = B1[a] * q1 + B2[a] * q2;
+        real *Kab = K + (3 * a) * nd + 3 * b;
+        for (int i = 0; i < 3; i++) {
+          for (int j = 0; j < 3; j++) Kab[i * nd + j] += B1[a] * H1[i][j] + B2[a] * H2[i][j];
+          Kab[i * nd + i] += geo;
+        }
+      }
+    }
+  }
+  if (K) /* mirror the upper blocks: K_ba = K_ab^T */
+    for (int b = 0; b < nn; b++)
+      for (int a = 0; a < b; a++)
+        for (int i = 0; i < 3; i++)
+          for (int j = 0; j < 3; j++)
+            K[(3 * b + j) * nd + 3 * a + i] = K[(3 * a + i) * nd + 3 * b + j];
+  return KERN_OK;
+}
+
+static int membrane_t3(const real *X, const real *u, const membrane_sec *s, real sigma0,
+                       real *r, real *K, unsigned char *w)
+{ return membrane_core(3, kernel_rule_of(ELEM_M3D3, 0), X, u, s, sigma0, r, K, w); }
+static int membrane_q4(const real *X, const real *u, const membrane_sec *s, real sigma0,
+                       real *r, real *K, unsigned char *w)
+{ return membrane_core(4, kernel_rule_of(ELEM_M3D4, 0), X, u, s, sigma0, r, K, w); }
+static int membrane_q9(const real *X, const real *u, const membrane_sec *s, real sigma0,
+                       real *r, real *K, unsigned char *w)
+{ return membrane_core(9, kernel_rule_of(ELEM_M3D9, 0), X, u, s, sigma0, r, K, w); }
+
+int membrane_force_elem(int type, const real *X, const real *u, const membrane_sec *s,
+                        real sigma0, real *r, real *K, unsigned char *wstate)
+{
+  switch (type) {
+  case ELEM_M3D3: return membrane_t3(X, u, s, sigma0, r, K, wstate);
+  case ELEM_M3D4: return membrane_q4(X, u, s, sigma0, r, K, wstate);
+  case ELEM_M3D9: return membrane_q9(X, u, s, sigma0, r, K, wstate);
+  default: return KERN_INVERTED;
+  }
+}
+
+int membrane_stress_elem(int type, const real *X, const real *u, const membrane_sec *s,
+                         real sigma0, real *Eg, real *Sg, real *principal,
+                         unsigned char *wstate)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (!rule) return KERN_INVERTED;
+  const int nn = rule->nn, nd = 3 * nn;
+  if (!all_finite(nd, X, u)) return KERN_NONFINITE;
+  real x[3 * KERN_MAX_NODES];
+  for (int i = 0; i < nd; i++) x[i] = X[i] + u[i];
+  for (int g = 0; g < rule->ng; g++) {
+    real B1[KERN_MAX_NODES], B2[KERN_MAX_NODES];
+    if (frame_point(nn, X, rule->dNxi + g * nn, rule->dNeta + g * nn, B1, B2) == 0)
+      return KERN_INVERTED;
+    real F1[3] = {0, 0, 0}, F2[3] = {0, 0, 0};
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) { F1[i] += B1[a] * x[3 * a + i]; F2[i] += B2[a] * x[3 * a + i]; }
+    const real Ev[3] = {0.5 * (F1[0] * F1[0] + F1[1] * F1[1] + F1[2] * F1[2] - 1),
+                        0.5 * (F2[0] * F2[0] + F2[1] * F2[1] + F2[2] * F2[2] - 1),
+                        F1[0] * F2[0] + F1[1] * F2[1] + F1[2] * F2[2]};
+    real S[3];
+    const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, NULL);
+    if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;
+    if (Eg) { Eg[3 * g] = Ev[0]; Eg[3 * g + 1] = Ev[1]; Eg[3 * g + 2] = 0.5 * Ev[2]; }
+    if (Sg) for (int k = 0; k < 3; k++) Sg[3 * g + k] = S[k];
+    if (principal) {
+      const real m = 0.5 * (S[0] + S[1]), d = 0.5 * (S[0] - S[1]);
+      const real R = sqrt(d * d + S[2] * S[2]);
+      principal[2 * g] = m + R; principal[2 * g + 1] = m - R;
+    }
+  }
+  return KERN_OK;
+}
+
+real membrane_area_elem(int type, const real *X)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (!rule) return 0;
+  real A = 0;
+  for (int g = 0; g < rule->ng; g++) {
+    real B1[KERN_MAX_NODES], B2[KERN_MAX_NODES];
+    A += rule->w[g] * frame_point(rule->nn, X, rule->dNxi + g * rule->nn,
+                                  rule->dNeta + g * rule->nn, B1, B2);
+  }
+  return A;
+}
+
+/* ---- _ref twin: explicit frame vectors, explicit B (3 x 3n), K = B^T D B + G ---- */
+static void cross3(const real *a, const real *b, real *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1]; c[1] = a[2] * b[0] - a[0] * b[2]; c[2] = a[0] * b[1] - a[1] * b[0];
+}
+static real dot3(const real *a, const real *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+int membrane_force_elem_ref(int type, const real *X, const real *u, const membrane_sec *s,
+                            real sigma0, real *r, real *K, unsigned char *wstate)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (!rule) return KERN_INVERTED;
+  const int nn = rule->nn, nd = 3 * nn;
+  for (int i = 0; i < nd; i++)
+    if (!isfinite(X[i]) || !isfinite(u[i])) return KERN_NONFINITE;
+  for (int i = 0; i < nd; i++) r[i] = 0;
+  if (K) for (int i = 0; i < nd * nd; i++) K[i] = 0;
+  for (int g = 0; g < rule->ng; g++) {
+    real N[KERN_MAX_NODES], dx[KERN_MAX_NODES], de[KERN_MAX_NODES];
+    kernel_shape_at(type, rule->xi[g], rule->eta[g], N, dx, de);
+    real G1[3] = {0, 0, 0}, G2[3] = {0, 0, 0};
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) { G1[i] += dx[a] * X[3 * a + i]; G2[i] += de[a] * X[3 * a + i]; }
+    real nv[3], e1[3], e2[3];
+    cross3(G1, G2, nv);
+    const real detJ = sqrt(dot3(nv, nv));
+    if (!(detJ > MEMB_DEGEN * sqrt(dot3(G1, G1) * dot3(G2, G2)))) return KERN_INVERTED;
+    for (int i = 0; i < 3; i++) { nv[i] /= detJ; e1[i] = G1[i] / sqrt(dot3(G1, G1)); }
+    cross3(nv, e1, e2);
+    /* J[alpha][beta] = e_alpha . G_beta;  [dN/ds] = [dN/dxi] J^-1 */
+    const real J11 = dot3(e1, G1), J12 = dot3(e1, G2), J21 = dot3(e2, G1), J22 = dot3(e2, G2);
+    const real dj = J11 * J22 - J12 * J21;
+    const real Ji[2][2] = {{J22 / dj, -J12 / dj}, {-J21 / dj, J11 / dj}};
+    real B[2][KERN_MAX_NODES];
+    for (int a = 0; a < nn; a++)
+      for (int al = 0; al < 2; al++) B[al][a] = dx[a] * Ji[0][al] + de[a] * Ji[1][al];
+    real F[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    for (int al = 0; al < 2; al++)
+      for (int a = 0; a < nn; a++)
+        for (int i = 0; i < 3; i++) F[al][i] += B[al][a] * (X[3 * a + i] + u[3 * a + i]);
+    const real Ev[3] = {0.5 * (dot3(F[0], F[0]) - 1), 0.5 * (dot3(F[1], F[1]) - 1),
+                        dot3(F[0], F[1])};
+    real S[3], D[9];
+    const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, D);
+    if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;
+    const real wt = s->t * detJ * rule->w[g];
+    real Bm[3][3 * KERN_MAX_NODES];
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) {
+        Bm[0][3 * a + i] = B[0][a] * F[0][i];
+        Bm[1][3 * a + i] = B[1][a] * F[1][i];
+        Bm[2][3 * a + i] = B[0][a] * F[1][i] + B[1][a] * F[0][i];
+      }
+    for (int p = 0; p < nd; p++)
+      r[p] += wt * (Bm[0][p] * S[0] + Bm[1][p] * S[1] + Bm[2][p] * S[2]);
+    if (!K) continue;
+    const real Sm[2][2] = {{S[0], S[2]}, {S[2], S[1]}};
+    for (int p = 0; p < nd; p++)
+      for (int q = 0; q < nd; q++) {
+        real v = 0;
+        for (int k = 0; k < 3; k++)
+          for (int l = 0; l < 3; l++) v += Bm[k][p] * D[3 * k + l] * Bm[l][q];
+        if (p % 3 == q % 3) {
+          const int a = p / 3, b = q / 3;
+          for (int al = 0; al < 2; al++)
+            for (int be = 0; be < 2; be++) v += B[al][a] * Sm[al][be] * B[be][b];
+        }
+        K[p * nd + q] += wt * v;
+      }
+  }
+  return KERN_OK;
+}

@@ -1,0 +1,48 @@
+/* pressure.c: follower pressure on membranes, integrated over the current surface.
+ *   f_a  = -p sum_g w N_a (x,xi x x,eta)          (positive p acts against the node-order normal)
+ *   Kl_ab = -df_a/du_b = p sum_g w N_a (dN_b/deta [x,xi]x - dN_b/dxi [x,eta]x)
+ * with [v]x the cross-product matrix ([v]x w = v x w). Not symmetric. Gauss rules as for the
+ * stiffness: exact for the polynomial integrands of T3 (1 pt), Q4 (2x2) and Q9 (3x3). */
+#include "kernel.h"
+
+int pressure_force_elem(int type, const real *X, const real *u, real p, real *f, real *Kl)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (!rule) return KERN_INVERTED;
+  const int nn = rule->nn, nd = 3 * nn;
+  real x[3 * KERN_MAX_NODES], z = p * 0;
+  for (int i = 0; i < nd; i++) { z += X[i] * 0 + u[i] * 0; x[i] = X[i] + u[i]; f[i] = 0; }
+  if (z != 0) return KERN_NONFINITE;
+  if (Kl) for (int i = 0; i < nd * nd; i++) Kl[i] = 0;
+  for (int g = 0; g < rule->ng; g++) {
+    const real *N = rule->N + g * nn, *dx = rule->dNxi + g * nn, *de = rule->dNeta + g * nn;
+    real G1[3] = {0, 0, 0}, G2[3] = {0, 0, 0}, a1[3] = {0, 0, 0}, a2[3] = {0, 0, 0};
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) {
+        G1[i] += dx[a] * X[3 * a + i]; G2[i] += de[a] * X[3 * a + i];
+        a1[i] += dx[a] * x[3 * a + i]; a2[i] += de[a] * x[3 * a + i];
+      }
+    const real R0 = G1[1] * G2[2] - G1[2] * G2[1], R1 = G1[2] * G2[0] - G1[0] * G2[2],
+               R2 = G1[0] * G2[1] - G1[1] * G2[0];
+    if (!(R0 * R0 + R1 * R1 + R2 * R2 > 0)) return KERN_INVERTED;
+    const real n[3] = {a1[1] * a2[2] - a1[2] * a2[1], a1[2] * a2[0] - a1[0] * a2[2],
+                       a1[0] * a2[1] - a1[1] * a2[0]};
+    const real pw = p * rule->w[g];
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) f[3 * a + i] -= pw * N[a] * n[i];
+    if (!Kl) continue;
+    for (int b = 0; b < nn; b++) {
+      /* M = de_b [a1]x - dx_b [a2]x, a skew matrix with axial vector v */
+      const real v0 = de[b] * a1[0] - dx[b] * a2[0], v1 = de[b] * a1[1] - dx[b] * a2[1],
+                 v2 = de[b] * a1[2] - dx[b] * a2[2];
+      for (int a = 0; a < nn; a++) {
+        const real c = pw * N[a];
+        real *Kab = Kl + (3 * a) * nd + 3 * b;
+        Kab[1] -= c * v2;          Kab[2] += c * v1;
+        Kab[nd] += c * v2;         Kab[nd + 2] -= c * v0;
+        Kab[2 * nd] -= c * v1;     Kab[2 * nd + 1] += c * v0;
+      }
+    }
+  }
+  return KERN_OK;
+}

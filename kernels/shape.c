@@ -1,0 +1,84 @@
+/* shape.c: membrane shape functions (T3, Q4, Q9 in Abaqus node order) and their Gauss tables. */
+#include "kernel.h"
+
+/* Gauss abscissae: 2-point +-1/sqrt(3), 3-point 0, +-sqrt(3/5). */
+#define G2 0.57735026918962576451
+#define G3 0.77459666924148337704
+
+/* ---- T3: N = (1 - xi - eta, xi, eta) ---- */
+#define T3N(x, e) 1.0 - (x) - (e), (x), (e)
+#define T3DX -1.0, 1.0, 0.0
+#define T3DE -1.0, 0.0, 1.0
+static const real t3_xi[1] = {1.0 / 3.0}, t3_eta[1] = {1.0 / 3.0}, t3_w[1] = {0.5};
+static const real t3_N[3] = {T3N(1.0 / 3.0, 1.0 / 3.0)};
+static const real t3_dx[3] = {T3DX}, t3_de[3] = {T3DE};
+/* mass rule: 3 interior points, exact for quadratics */
+static const real t3m_xi[3] = {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0};
+static const real t3m_eta[3] = {1.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0};
+static const real t3m_w[3] = {1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0};
+static const real t3m_N[9] = {T3N(1.0 / 6.0, 1.0 / 6.0), T3N(2.0 / 3.0, 1.0 / 6.0),
+                              T3N(1.0 / 6.0, 2.0 / 3.0)};
+static const real t3m_dx[9] = {T3DX, T3DX, T3DX}, t3m_de[9] = {T3DE, T3DE, T3DE};
+
+/* ---- Q4: N_a = (1 + xi_a xi)(1 + eta_a eta)/4, nodes (-,-),(+,-),(+,+),(-,+) ---- */
+#define Q4N(x, e) (1 - (x)) * (1 - (e)) / 4, (1 + (x)) * (1 - (e)) / 4, \
+                  (1 + (x)) * (1 + (e)) / 4, (1 - (x)) * (1 + (e)) / 4
+#define Q4DX(x, e) -(1 - (e)) / 4, (1 - (e)) / 4, (1 + (e)) / 4, -(1 + (e)) / 4
+#define Q4DE(x, e) -(1 - (x)) / 4, -(1 + (x)) / 4, (1 + (x)) / 4, (1 - (x)) / 4
+#define Q4ALL(M) M(-G2, -G2), M(G2, -G2), M(-G2, G2), M(G2, G2)
+static const real q4_xi[4] = {-G2, G2, -G2, G2}, q4_eta[4] = {-G2, -G2, G2, G2};
+static const real q4_w[4] = {1, 1, 1, 1};
+static const real q4_N[16] = {Q4ALL(Q4N)}, q4_dx[16] = {Q4ALL(Q4DX)}, q4_de[16] = {Q4ALL(Q4DE)};
+
+/* ---- Q9: Lagrange biquadratic; 1-D factors at -1, 0, +1 ---- */
+#define LM(x) ((x) * ((x) - 1) / 2)
+#define L0(x) (1 - (x) * (x))
+#define LP(x) ((x) * ((x) + 1) / 2)
+#define DM(x) ((x) - 0.5)
+#define D0(x) (-2 * (x))
+#define DP(x) ((x) + 0.5)
+/* Abaqus order: corners (-,-),(+,-),(+,+),(-,+); mid-sides 1-2 (0,-), 2-3 (+,0), 3-4 (0,+),
+ * 4-1 (-,0); centre (0,0). A(f, g) lists f(xi-factor) * g(eta-factor) per node. */
+#define Q9ROW(FX, FE, x, e) \
+  FX##M(x) * FE##M(e), FX##P(x) * FE##M(e), FX##P(x) * FE##P(e), FX##M(x) * FE##P(e), \
+  FX##0(x) * FE##M(e), FX##P(x) * FE##0(e), FX##0(x) * FE##P(e), FX##M(x) * FE##0(e), \
+  FX##0(x) * FE##0(e)
+#define Q9N(x, e) Q9ROW(L, L, x, e)
+#define Q9DX(x, e) Q9ROW(D, L, x, e)
+#define Q9DE(x, e) Q9ROW(L, D, x, e)
+#define Q9ALL(M) M(-G3, -G3), M(0.0, -G3), M(G3, -G3), M(-G3, 0.0), M(0.0, 0.0), M(G3, 0.0), \
+                 M(-G3, G3), M(0.0, G3), M(G3, G3)
+#define W5 (5.0 / 9.0)
+#define W8 (8.0 / 9.0)
+static const real q9_xi[9] = {-G3, 0, G3, -G3, 0, G3, -G3, 0, G3};
+static const real q9_eta[9] = {-G3, -G3, -G3, 0, 0, 0, G3, G3, G3};
+static const real q9_w[9] = {W5 * W5, W8 * W5, W5 * W5, W5 * W8, W8 * W8,
+                             W5 * W8, W5 * W5, W8 * W5, W5 * W5};
+static const real q9_N[81] = {Q9ALL(Q9N)}, q9_dx[81] = {Q9ALL(Q9DX)}, q9_de[81] = {Q9ALL(Q9DE)};
+
+static const kernel_rule rules[3] = {
+  {3, 1, t3_N, t3_dx, t3_de, t3_w, t3_xi, t3_eta},
+  {4, 4, q4_N, q4_dx, q4_de, q4_w, q4_xi, q4_eta},
+  {9, 9, q9_N, q9_dx, q9_de, q9_w, q9_xi, q9_eta}};
+static const kernel_rule t3_mass_rule = {3, 3, t3m_N, t3m_dx, t3m_de, t3m_w, t3m_xi, t3m_eta};
+
+const kernel_rule *kernel_rule_of(int type, int for_mass)
+{
+  if (type == ELEM_M3D3 && for_mass) return &t3_mass_rule;
+  if (type >= ELEM_M3D3 && type <= ELEM_M3D9) return &rules[type];
+  return NULL;
+}
+
+void kernel_shape_at(int type, real xi, real eta, real *N, real *dNxi, real *dNeta)
+{
+  if (type == ELEM_M3D3) {
+    const real n[3] = {T3N(xi, eta)}, dx[3] = {T3DX}, de[3] = {T3DE};
+    for (int a = 0; a < 3; a++) { N[a] = n[a]; dNxi[a] = dx[a]; dNeta[a] = de[a]; }
+  } else if (type == ELEM_M3D4) {
+    const real n[4] = {Q4N(xi, eta)}, dx[4] = {Q4DX(xi, eta)}, de[4] = {Q4DE(xi, eta)};
+    for (int a = 0; a < 4; a++) { N[a] = n[a]; dNxi[a] = dx[a]; dNeta[a] = de[a]; }
+  } else if (type == ELEM_M3D9) {
+    const real n[9] = {Q9N(xi, eta)}, dx[9] = {Q9DX(xi, eta)}, de[9] = {Q9DE(xi, eta)};
+    for (int a = 0; a < 9; a++) { N[a] = n[a]; dNxi[a] = dx[a]; dNeta[a] = de[a]; }
+  }
+}
