@@ -31,6 +31,9 @@ int balance_partition(const model *m, const char *strategy, int nparts,
                       const balance_weights *w, int *part);
 /* NULL-terminated list of strategy names in table order. */
 const char *const *balance_strategy_names(void);
+/* What the last balance_partition call had to decide for the user ("" if nothing): a
+ * fallback (multi -> weighted, a constraint dropped) or a repaired empty part. Print it. */
+const char *balance_note(void);
 
 /* Node owners: among the ranks whose elements touch the node, chosen to balance owned-node
  * counts (deterministic). Nodes touched by no element go to the least loaded rank.

@@ -1,0 +1,181 @@
+/* weights.c: the element cost model — built-in costs, the weights file, per-element cost. */
+#include "internal.h"
+#include "../src/error.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+/* THE table of built-in costs, ns per force + tangent evaluation of one element, until
+ * `parasol calibrate` (balance/calibrate.c) measures this machine. Reasoning, per element:
+ * the tangent of an n-node membrane costs ~ngp·(3n)² (B^T D B plus the geometric part), so
+ * T3 : Q4 : Q9 ≈ 1·81 : 4·144 : 9·729 ≈ 1 : 7 : 80, minus fixed overhead that the small
+ * elements pay relatively more of; wrinkling adds a principal-stress solve and a modified D
+ * per Gauss point (~+30 %). A cable is a 6×6 outer product; a point mass does nearly
+ * nothing. Replace these figures with measured ones (experiments/kernels/) when they exist. */
+static const double weights_builtin[ELEM_NTYPES] = {
+  [ELEM_M3D3] = 200.0, [ELEM_M3D4] = 900.0, [ELEM_M3D9] = 6000.0,
+  [ELEM_T3D2] = 60.0, [ELEM_MASS] = 10.0,
+};
+static const double weights_builtin_wrinkle[3] = { 260.0, 1200.0, 7800.0 };
+
+/* Names used in the weights file (kept here, not from the kernels, so reading weights never
+ * links element code). */
+static const char *const weights_names[ELEM_NTYPES + 3] = {
+  "M3D3", "M3D4", "M3D9", "T3D2", "MASS", "M3D3_WRINKLE", "M3D4_WRINKLE", "M3D9_WRINKLE",
+};
+
+void balance_weights_default(balance_weights *w)
+{
+  memset(w, 0, sizeof *w);
+  for (int t = 0; t < ELEM_NTYPES; t++) w->cost[t] = weights_builtin[t];
+  for (int t = 0; t < 3; t++) w->cost_wrinkle[t] = weights_builtin_wrinkle[t];
+  snprintf(w->source, sizeof w->source, "built-in defaults");
+}
+
+/* Default path: $XDG_CACHE_HOME/parasol/weights, else $HOME/.cache/parasol/weights. */
+static int weights_default_path(char *buf, size_t n)
+{
+  const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+  int k;
+  if (xdg && xdg[0]) k = snprintf(buf, n, "%s/parasol/weights", xdg);
+  else if (home && home[0]) k = snprintf(buf, n, "%s/.cache/parasol/weights", home);
+  else return ps_error(PS_EINPUT, "no HOME or XDG_CACHE_HOME: give the weights file path");
+  CHECK(k > 0 && (size_t)k < n, PS_EINPUT, "weights path too long");
+  return 0;
+}
+
+/* Cost class k: ELEM_* or ELEM_NTYPES + membrane type for the wrinkling figure. */
+static double *weights_slot(balance_weights *w, int k)
+{
+  if (k >= ELEM_NTYPES) return w->cost_wrinkle + (k - ELEM_NTYPES);
+  return w->cost + k;
+}
+
+/* Format (one entry a line; '#' starts a comment; blank lines ignored):
+ *     TYPE ns
+ * TYPE one of weights_names, ns a positive number. Types not listed keep the built-in cost. */
+int balance_weights_read(const char *path, balance_weights *w)
+{
+  char dpath[512];
+  balance_weights_default(w);
+  if (!path) { CALL(weights_default_path(dpath, sizeof dpath)); }
+  const char *p = path ? path : dpath;
+  FILE *f = fopen(p, "r");
+  if (!f) {
+    if (!path && errno == ENOENT) return 0;   /* no cache yet: built-in defaults */
+    return ps_error(PS_EINPUT, "%s: cannot read weights file: %s", p, strerror(errno));
+  }
+  char line[512];
+  int lineno = 0, nset = 0;
+  while (fgets(line, sizeof line, f)) {
+    lineno++;
+    char *hash = strchr(line, '#');
+    if (hash) *hash = '\0';
+    char name[64], extra[8];
+    double v;
+    int got = sscanf(line, "%63s %lf %7s", name, &v, extra);
+    if (got <= 0) continue;
+    int k = -1;
+    for (int i = 0; i < ELEM_NTYPES + 3; i++)
+      if (strcasecmp(name, weights_names[i]) == 0) k = i;
+    if (k < 0 || got != 2 || !(v > 0) || !isfinite(v)) {
+      fclose(f);
+      if (k < 0)
+        return ps_error(PS_EINPUT, "%s:%d: unknown element type '%s' (expected M3D3, M3D4, "
+                        "M3D9, T3D2, MASS or M3Dn_WRINKLE)", p, lineno, name);
+      return ps_error(PS_EINPUT, "%s:%d: expected 'TYPE ns' with one positive number", p,
+                      lineno);
+    }
+    *weights_slot(w, k) = v;
+    nset++;
+  }
+  fclose(f);
+  CHECK(nset > 0, PS_EINPUT, "%s: no weights in file", p);
+  /* a long path is cut to fit: source is for messages only */
+  snprintf(w->source, sizeof w->source, "%.*s", (int)sizeof w->source - 1, p);
+  return 0;
+}
+
+/* mkdir -p of the directory part of path. */
+static int weights_mkdirs(const char *path)
+{
+  char dir[512];
+  snprintf(dir, sizeof dir, "%s", path);
+  char *slash = strrchr(dir, '/');
+  if (!slash || slash == dir) return 0;
+  *slash = '\0';
+  for (char *q = dir + 1; ; q++) {
+    if (*q == '/' || *q == '\0') {
+      char c = *q;
+      *q = '\0';
+      if (mkdir(dir, 0755) != 0 && errno != EEXIST)
+        return ps_error(PS_EINPUT, "cannot create directory %s: %s", dir, strerror(errno));
+      *q = c;
+      if (c == '\0') break;
+    }
+  }
+  return 0;
+}
+
+int balance_weights_write(const char *path, const balance_weights *w)
+{
+  char dpath[512];
+  if (!path) { CALL(weights_default_path(dpath, sizeof dpath)); }
+  const char *p = path ? path : dpath;
+  CALL(weights_mkdirs(p));
+  FILE *f = fopen(p, "w");
+  CHECK(f, PS_EINPUT, "%s: cannot write weights file: %s", p, strerror(errno));
+  fprintf(f, "# parasol element cost weights: TYPE ns per force+tangent evaluation\n"
+             "# (source: %s). Read by --balance weighted|calibrated.\n", w->source);
+  balance_weights tmp = *w;
+  for (int k = 0; k < ELEM_NTYPES + 3; k++)
+    fprintf(f, "%-13s %.6g\n", weights_names[k], *weights_slot(&tmp, k));
+  int bad = ferror(f);
+  bad |= fclose(f) != 0;
+  CHECK(!bad, PS_EINPUT, "%s: write failed", p);
+  return 0;
+}
+
+int balance_elem_costclass(const model *m, gidx e)
+{
+  int t = m->etype[e];
+  if (t <= ELEM_M3D9 && m->esec && m->secs) {
+    int s = m->esec[e];
+    if (s >= 0 && s < m->nsec) {
+      int mat = m->secs[s].material;
+      if (mat >= 0 && mat < m->nmat && m->mats[mat].no_compression) return ELEM_NTYPES + t;
+    }
+  }
+  return t;
+}
+
+double balance_elem_cost(const model *m, const balance_weights *w, gidx e)
+{
+  balance_weights def;
+  if (!w) { balance_weights_default(&def); w = &def; }
+  int c = balance_elem_costclass(m, e);
+  return c < ELEM_NTYPES ? w->cost[c] : w->cost_wrinkle[c - ELEM_NTYPES];
+}
+
+int balance_vertex_weights(const model *m, const balance_weights *w, idx_t *vwgt)
+{
+  double cls[ELEM_NTYPES + 3], cmax = 0;
+  balance_weights tmp = *w;
+  for (int k = 0; k < ELEM_NTYPES + 3; k++) {
+    cls[k] = *weights_slot(&tmp, k);
+    if (cls[k] > cmax) cmax = cls[k];
+  }
+  /* Heaviest class ~1000 keeps 0.1 % resolution; shrink if the total would overflow idx_t. */
+  double scale = 1000.0 / cmax;
+  double total = (double)m->nelem * 1000.0;
+  if (total > 1e9) scale *= 1e9 / total;
+  for (gidx e = 0; e < m->nelem; e++) {
+    double v = cls[balance_elem_costclass(m, e)] * scale;
+    vwgt[e] = v < 1 ? 1 : (idx_t)lround(v);
+  }
+  return 0;
+}
