@@ -1,0 +1,1308 @@
+/* deck.c: the Abaqus-style keyword deck reader (DESIGN §8; every keyword in docs/INPUT.md).
+ *
+ * One pass over the text, line by line, with no recursion and no line longer than
+ * DECK_MAX_LINE. Definitions come before their use (nodes before the elements and sets that
+ * name them, sets before the loads that use them), except that sections find their element
+ * set and material when the model data ends (the first *STEP), as Abaqus decks often put
+ * *MATERIAL after the sections. Node and element ids go through a hash map while reading
+ * (O(1) lookups and duplicate checks); model_build_maps() runs once at the end.
+ * Every error is "PATH:LINE: what is wrong and what to do" with PS_EINPUT; the partially
+ * built model is destroyed on the way out.
+ */
+#include "deck.h"
+#include "error.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#define DECK_MAX_LINE 65536          /* characters per line, newline excluded */
+#define DECK_MAX_BYTES ((size_t)INT_MAX) /* line numbers are int */
+
+/* ---- element types: Abaqus names and node counts, in kernels/kernel.h's ELEM_* order ---- */
+static const struct { const char *name; int nnode, membrane; } deck_types[] = {
+  {"M3D3", 3, 1}, {"M3D4", 4, 1}, {"M3D9", 9, 1}, {"T3D2", 2, 0}, {"MASS", 1, 0},
+};
+enum { T_M3D3 = 0, T_M3D4, T_M3D9, T_T3D2, T_MASS, T_N };
+#define MAX_ELEM_NODES 9
+
+static int deck_type_from_name(const char *s)
+{
+  for (int t = 0; t < T_N; t++)
+    if (strcasecmp(s, deck_types[t].name) == 0) return t;
+  return -1;
+}
+
+/* ---- keywords ---- */
+enum {
+  K_NONE = 0, K_HEADING, K_NODE, K_ELEMENT, K_NSET, K_ELSET, K_MATERIAL, K_ELASTIC, K_DENSITY,
+  K_DAMPING, K_NOCOMP, K_MEMSEC, K_SOLSEC, K_MASS, K_BOUNDARY, K_IC, K_AMPLITUDE, K_STEP,
+  K_ENDSTEP, K_DYNAMIC, K_STATIC, K_DLOAD, K_CLOAD, K_SOLVER, K_OUTPUT, K_NODEPRINT
+};
+/* where a keyword may appear */
+enum { W_MODEL = 1, W_STEP = 2, W_ANY = 3 };
+
+typedef struct {
+  const char *name;
+  int where;
+  const char *params[7]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
+} keyword_def;
+
+static const keyword_def deck_keywords[] = {
+  [K_HEADING]   = {"HEADING", W_MODEL, {0}},
+  [K_NODE]      = {"NODE", W_MODEL, {"NSET"}},
+  [K_ELEMENT]   = {"ELEMENT", W_MODEL, {"TYPE", "ELSET"}},
+  [K_NSET]      = {"NSET", W_MODEL, {"NSET", "GENERATE!"}},
+  [K_ELSET]     = {"ELSET", W_MODEL, {"ELSET", "GENERATE!"}},
+  [K_MATERIAL]  = {"MATERIAL", W_MODEL, {"NAME"}},
+  [K_ELASTIC]   = {"ELASTIC", W_MODEL, {0}},
+  [K_DENSITY]   = {"DENSITY", W_MODEL, {0}},
+  [K_DAMPING]   = {"DAMPING", W_MODEL, {"ALPHA"}},
+  [K_NOCOMP]    = {"NO COMPRESSION", W_MODEL, {0}},
+  [K_MEMSEC]    = {"MEMBRANE SECTION", W_MODEL, {"ELSET", "MATERIAL"}},
+  [K_SOLSEC]    = {"SOLID SECTION", W_MODEL, {"ELSET", "MATERIAL"}},
+  [K_MASS]      = {"MASS", W_MODEL, {"ELSET"}},
+  [K_BOUNDARY]  = {"BOUNDARY", W_ANY, {0}},
+  [K_IC]        = {"INITIAL CONDITIONS", W_MODEL, {"TYPE"}},
+  [K_AMPLITUDE] = {"AMPLITUDE", W_ANY, {"NAME"}},
+  [K_STEP]      = {"STEP", W_MODEL, {"NLGEOM", "NAME"}},
+  [K_ENDSTEP]   = {"END STEP", W_STEP, {0}},
+  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, {"ALPHA", "DIRECT!"}},
+  [K_STATIC]    = {"STATIC", W_STEP, {0}},
+  [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
+  [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
+  [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
+                                     "PRECONDITIONER"}},
+  [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
+  [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
+};
+#define NKEYWORDS ((int)(sizeof deck_keywords / sizeof deck_keywords[0]))
+
+#define MAX_PARAMS 16
+typedef struct { char name[64]; const char *value; int used; } param;
+
+/* ---- id -> index hash map (ids are >= 1, so 0 marks an empty slot) ---- */
+typedef struct { gidx *key, *val; size_t cap, n; } idmap;
+
+static size_t idmap_hash(gidx k)
+{
+  uint64_t x = (uint64_t)k;
+  x ^= x >> 33; x *= 0xff51afd7ed558ccdULL; x ^= x >> 33; x *= 0xc4ceb9fe1a85ec53ULL; x ^= x >> 33;
+  return (size_t)x;
+}
+
+static gidx idmap_get(const idmap *h, gidx k)
+{
+  if (!h->cap) return -1;
+  for (size_t i = idmap_hash(k) & (h->cap - 1);; i = (i + 1) & (h->cap - 1)) {
+    if (h->key[i] == k) return h->val[i];
+    if (h->key[i] == 0) return -1;
+  }
+}
+
+static void idmap_insert(gidx *key, gidx *val, size_t cap, gidx k, gidx v)
+{
+  size_t i = idmap_hash(k) & (cap - 1);
+  while (key[i]) i = (i + 1) & (cap - 1);
+  key[i] = k; val[i] = v;
+}
+
+static void idmap_put(idmap *h, gidx k, gidx v)
+{
+  if (2 * (h->n + 1) > h->cap) {
+    size_t cap = h->cap ? 2 * h->cap : 1024;
+    gidx *key = ps_calloc(cap, sizeof *key), *val = ps_malloc(cap * sizeof *val);
+    for (size_t i = 0; i < h->cap; i++)
+      if (h->key[i]) idmap_insert(key, val, cap, h->key[i], h->val[i]);
+    free(h->key); free(h->val);
+    h->key = key; h->val = val; h->cap = cap;
+  }
+  idmap_insert(h->key, h->val, h->cap, k, v);
+  h->n++;
+}
+
+static void idmap_free(idmap *h) { free(h->key); free(h->val); memset(h, 0, sizeof *h); }
+
+/* Room for item n of an array that holds n items: capacity 16, then doubling at powers of
+ * two, so no capacity needs to be stored beside the model's counts. */
+static void *grow(void *p, size_t n, size_t size)
+{
+  if (!p) return ps_malloc(16 * size);
+  if (n >= 16 && (n & (n - 1)) == 0) return ps_realloc(p, 2 * n * size);
+  return p;
+}
+#define PUSH(arr, n) ((arr) = grow((arr), (size_t)(n), sizeof *(arr)))
+
+/* ---- reader state ---- */
+typedef struct { char elset[MODEL_NAME_LEN], mat[MODEL_NAME_LEN]; } section_names;
+typedef struct { int elset; real sigma; int line; } stress_ic;
+
+typedef struct {
+  const char *path;
+  model *m;
+  int line;                 /* current line */
+  char *buf;                /* copy of the current line, tokenized in place */
+  char **field; int nfield; int trailing_comma;
+  param prm[MAX_PARAMS]; int nprm;
+
+  int kw, kw_line, ndata;   /* current keyword block */
+  int nkeywords;            /* keywords seen */
+  int model_done;           /* model data closed (first *STEP or end) */
+  int in_step, step_line;   /* inside *STEP ... *END STEP */
+
+  /* block state */
+  int etype, elset;         /* *ELEMENT */
+  int nset;                 /* *NODE NSET= */
+  int set, set_is_elem, generate, set_new; /* *NSET / *ELSET */
+  int mat;                  /* current *MATERIAL, -1 outside one */
+  int amp;                  /* current *AMPLITUDE */
+  real amp_t; int amp_have_t; /* a time waiting for its value */
+  int ic_stress;            /* *INITIAL CONDITIONS TYPE= */
+  int load_amp;             /* *CLOAD / *DLOAD AMPLITUDE= */
+  gidx pend[1 + MAX_ELEM_NODES]; int npend, pend_line; /* element line continued */
+
+  idmap nodes, elems;
+  int *node_line, *elem_line;
+  size_t eind_cap;
+  unsigned char *mark; size_t nmark;
+  section_names *secnames;
+  stress_ic *ics; int nic;
+} deck;
+
+static int derr(deck *d, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static int derr(deck *d, int line, const char *fmt, ...)
+{
+  char msg[1024];
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  if (line > 0) return ps_error(PS_EINPUT, "%s:%d: %s", d->path, line, msg);
+  return ps_error(PS_EINPUT, "%s: %s", d->path, msg);
+}
+#define ERR(...) derr(d, d->line, __VA_ARGS__)
+
+static const char *kwname(int kw) { return deck_keywords[kw].name; }
+static int is_blank(int c) { return c == ' ' || c == '\t'; }
+
+static char *trim(char *s)
+{
+  while (is_blank(*s)) s++;
+  char *e = s + strlen(s);
+  while (e > s && is_blank(e[-1])) *--e = '\0';
+  return s;
+}
+
+/* Upper-case in place and collapse runs of blanks into one space ("NODE  print" -> "NODE PRINT"). */
+static void normalize(char *s)
+{
+  char *w = s;
+  for (char *r = s; *r; r++) {
+    if (is_blank(*r)) { if (w > s && w[-1] != ' ') *w++ = ' '; }
+    else *w++ = (char)toupper((unsigned char)*r);
+  }
+  if (w > s && w[-1] == ' ') w--;
+  *w = '\0';
+}
+
+/* Split d->buf at commas into trimmed fields; a trailing comma ends the line without a field. */
+static void split_fields(deck *d, char *s)
+{
+  d->nfield = 0;
+  d->trailing_comma = 0;
+  for (;;) {
+    char *c = strchr(s, ',');
+    if (c) *c = '\0';
+    d->field[d->nfield++] = trim(s);
+    if (!c) break;
+    s = c + 1;
+  }
+  if (d->nfield > 1 && d->field[d->nfield - 1][0] == '\0') { d->nfield--; d->trailing_comma = 1; }
+}
+
+/* ---- values ---- */
+static int parse_real(deck *d, const char *s, const char *what, real *out)
+{
+  if (!*s) return ERR("%s is missing (empty field)", what);
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end) return ERR("%s '%.40s' is not a number", what, s);
+  if (isnan(v)) return ERR("%s is NaN; give a finite number", what);
+  if (isinf(v)) return ERR("%s '%.40s' is infinite or overflows a double; give a finite number", what, s);
+  if (errno == ERANGE && fabs(v) >= 1.0) return ERR("%s '%.40s' overflows a double", what, s);
+  *out = v;
+  return 0;
+}
+
+static int parse_int64(deck *d, const char *s, const char *what, gidx lo, gidx hi, gidx *out)
+{
+  if (!*s) return ERR("%s is missing (empty field)", what);
+  char *end;
+  errno = 0;
+  long long v = strtoll(s, &end, 10);
+  if (end == s || *end) return ERR("%s '%.40s' is not an integer", what, s);
+  if (errno == ERANGE) return ERR("%s '%.40s' does not fit in 64 bits", what, s);
+  if (v < lo || v > hi) {
+    if (lo == 1 && hi == INT64_MAX) return ERR("%s %lld is out of range: ids start at 1", what, v);
+    return ERR("%s %lld is out of range %lld..%lld", what, v, (long long)lo, (long long)hi);
+  }
+  *out = (gidx)v;
+  return 0;
+}
+
+static int parse_id(deck *d, const char *s, const char *what, gidx *out)
+{
+  return parse_int64(d, s, what, 1, INT64_MAX, out);
+}
+
+static int parse_int(deck *d, const char *s, const char *what, int lo, int hi, int *out)
+{
+  gidx v;
+  CALL(parse_int64(d, s, what, lo, hi, &v));
+  *out = (int)v;
+  return 0;
+}
+
+/* A name starts with a letter or '_' and holds letters, digits and "_-."; anything starting
+ * with a digit or sign is an id. Names become file names (history-NAME.csv), hence the rule. */
+static int looks_like_name(const char *s) { return isalpha((unsigned char)*s) || *s == '_'; }
+
+static int check_name(deck *d, const char *s, const char *what)
+{
+  if (!*s) return ERR("%s is empty", what);
+  if (strlen(s) >= MODEL_NAME_LEN) return ERR("%s '%.40s...' is longer than %d characters", what, s, MODEL_NAME_LEN - 1);
+  if (!looks_like_name(s)) return ERR("%s '%.40s' must start with a letter or '_'", what, s);
+  for (const char *p = s; *p; p++)
+    if (!isalnum((unsigned char)*p) && *p != '_' && *p != '-' && *p != '.')
+      return ERR("%s '%.40s' contains '%c'; use letters, digits, '_', '-' and '.'", what, s, *p);
+  return 0;
+}
+
+static const char *param_get(deck *d, const char *name)
+{
+  for (int i = 0; i < d->nprm; i++)
+    if (strcmp(d->prm[i].name, name) == 0) return d->prm[i].value ? d->prm[i].value : "";
+  return NULL;
+}
+
+static int param_need(deck *d, const char *name, const char **out)
+{
+  const char *v = param_get(d, name);
+  if (!v) return ERR("*%s needs the parameter %s=", kwname(d->kw), name);
+  *out = v;
+  return 0;
+}
+
+/* ---- model building blocks ---- */
+static void mark_fit(deck *d, size_t n)
+{
+  if (n <= d->nmark) return;
+  size_t cap = d->nmark ? d->nmark : 1024;
+  while (cap < n) cap *= 2;
+  d->mark = ps_realloc(d->mark, cap);
+  memset(d->mark + d->nmark, 0, cap - d->nmark);
+  d->nmark = cap;
+}
+
+static void set_push(set *s, gidx idx)
+{
+  PUSH(s->idx, s->n);
+  s->idx[s->n++] = idx;
+}
+
+static int set_create(deck *d, int elem, const char *name)
+{
+  model *m = d->m;
+  set **sets = elem ? &m->elsets : &m->nsets;
+  int *n = elem ? &m->nelset : &m->nnset;
+  PUSH(*sets, *n);
+  set *s = &(*sets)[*n];
+  memset(s, 0, sizeof *s);
+  snprintf(s->name, sizeof s->name, "%s", name);
+  return (*n)++;
+}
+
+static int set_find_or_create(deck *d, int elem, const char *name, int *created)
+{
+  int i = elem ? model_find_elset(d->m, name) : model_find_nset(d->m, name);
+  *created = i < 0;
+  return i >= 0 ? i : set_create(d, elem, name);
+}
+
+static gidx node_ref(deck *d, const char *s, const char *what, gidx *id_out)
+{
+  gidx id;
+  CALL(parse_id(d, s, what, &id));
+  gidx i = idmap_get(&d->nodes, id);
+  if (i < 0) return ERR("%s %lld is not defined: no *NODE before this line defines it", what, (long long)id);
+  *id_out = i;
+  return 0;
+}
+
+/* A node or a node set in a data field: *list receives node indices (a single one points
+ * into *one). */
+static int nodes_of(deck *d, const char *s, const gidx **list, gidx *n, gidx *one)
+{
+  if (looks_like_name(s)) {
+    int k = model_find_nset(d->m, s);
+    if (k < 0) return ERR("node set '%.79s' is not defined: no *NSET or *NODE, NSET= before this line defines it", s);
+    *list = d->m->nsets[k].idx; *n = d->m->nsets[k].n;
+    return 0;
+  }
+  CALL(node_ref(d, s, "node", one));
+  *list = one; *n = 1;
+  return 0;
+}
+
+/* An element set name or a single element id (an internal set "@ID" is made for it). */
+static int elset_of(deck *d, const char *s, int *out)
+{
+  if (looks_like_name(s)) {
+    int k = model_find_elset(d->m, s);
+    if (k < 0) return ERR("element set '%.79s' is not defined: no *ELSET or *ELEMENT, ELSET= defines it", s);
+    *out = k;
+    return 0;
+  }
+  gidx id;
+  CALL(parse_id(d, s, "element", &id));
+  gidx e = idmap_get(&d->elems, id);
+  if (e < 0) return ERR("element %lld is not defined: no *ELEMENT defines it", (long long)id);
+  char name[MODEL_NAME_LEN];
+  snprintf(name, sizeof name, "@%lld", (long long)id);
+  int created, k = set_find_or_create(d, 1, name, &created);
+  if (created) set_push(&d->m->elsets[k], e);
+  *out = k;
+  return 0;
+}
+
+static step *cur_step(deck *d) { return &d->m->steps[d->m->nstep - 1]; }
+
+/* ---- geometry checks of one element (reference configuration) ---- */
+static real dist2(const real *a, const real *b)
+{
+  real dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+  return dx * dx + dy * dy + dz * dz;
+}
+
+static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
+{
+  const real *X = d->m->X;
+  int nn = deck_types[type].nnode;
+  for (int a = 0; a < nn; a++)
+    for (int b = a + 1; b < nn; b++)
+      if (nd[a] == nd[b])
+        return ERR("element %lld uses node %lld twice (positions %d and %d); an element needs distinct nodes",
+                   (long long)id, (long long)d->m->node_id[nd[a]], a + 1, b + 1);
+  if (type == T_MASS) return 0;
+  if (type == T_T3D2) {
+    const real *p = X + 3 * nd[0], *q = X + 3 * nd[1];
+    real L = sqrt(dist2(p, q));
+    real scale = sqrt(dist2(p, (real[3]){0, 0, 0})) + sqrt(dist2(q, (real[3]){0, 0, 0}));
+    if (L <= 1e-13 * scale || L == 0)
+      return ERR("element %lld has zero length: nodes %lld and %lld are at the same point",
+                 (long long)id, (long long)d->m->node_id[nd[0]], (long long)d->m->node_id[nd[1]]);
+    return 0;
+  }
+  real size2 = 0;
+  for (int a = 0; a < nn; a++)
+    for (int b = a + 1; b < nn; b++) { real s = dist2(X + 3 * nd[a], X + 3 * nd[b]); if (s > size2) size2 = s; }
+  for (int a = 0; a < nn; a++)
+    for (int b = a + 1; b < nn; b++)
+      if (dist2(X + 3 * nd[a], X + 3 * nd[b]) <= 1e-20 * size2 || size2 == 0)
+        return ERR("element %lld is degenerate: nodes %lld and %lld are at the same point",
+                   (long long)id, (long long)d->m->node_id[nd[a]], (long long)d->m->node_id[nd[b]]);
+  /* area vector: triangle (x2-x1)x(x3-x1); quadrilateral (x3-x1)x(x4-x2), both = 2 area */
+  const real *p0 = X + 3 * nd[0], *p1 = X + 3 * nd[1], *p2 = X + 3 * nd[2];
+  const real *p3 = type == T_M3D3 ? p0 : X + 3 * nd[3];
+  real u[3], v[3];
+  for (int i = 0; i < 3; i++) {
+    u[i] = type == T_M3D3 ? p1[i] - p0[i] : p2[i] - p0[i];
+    v[i] = type == T_M3D3 ? p2[i] - p0[i] : p3[i] - p1[i];
+  }
+  real c0 = u[1] * v[2] - u[2] * v[1], c1 = u[2] * v[0] - u[0] * v[2], c2 = u[0] * v[1] - u[1] * v[0];
+  if (sqrt(c0 * c0 + c1 * c1 + c2 * c2) <= 1e-10 * size2)
+    return ERR("element %lld has zero area: its corner nodes are collinear", (long long)id);
+  return 0;
+}
+
+/* ---- data lines, one function per keyword ---- */
+static int need_fields(deck *d, int lo, int hi, const char *form)
+{
+  if (d->nfield < lo || d->nfield > hi)
+    return ERR("*%s data line has %d value%s; expected %s", kwname(d->kw), d->nfield,
+               d->nfield == 1 ? "" : "s", form);
+  return 0;
+}
+
+static int data_node(deck *d)
+{
+  model *m = d->m;
+  CALL(need_fields(d, 4, 4, "4: id, x, y, z"));
+  gidx id;
+  real x[3];
+  CALL(parse_id(d, d->field[0], "node id", &id));
+  for (int i = 0; i < 3; i++) {
+    static const char *what[3] = {"x", "y", "z"};
+    CALL(parse_real(d, d->field[1 + i], what[i], &x[i]));
+  }
+  gidx prev = idmap_get(&d->nodes, id);
+  if (prev >= 0) return ERR("node %lld is defined twice (first at line %d); node ids must be unique",
+                            (long long)id, d->node_line[prev]);
+  PUSH(m->node_id, m->nnode);
+  m->X = grow(m->X, (size_t)m->nnode, 3 * sizeof *m->X);
+  PUSH(d->node_line, m->nnode);
+  m->node_id[m->nnode] = id;
+  memcpy(m->X + 3 * m->nnode, x, sizeof x);
+  d->node_line[m->nnode] = d->line;
+  idmap_put(&d->nodes, id, m->nnode);
+  if (d->nset >= 0) set_push(&m->nsets[d->nset], m->nnode);
+  m->nnode++;
+  return 0;
+}
+
+static int element_finish(deck *d)
+{
+  model *m = d->m;
+  int nn = deck_types[d->etype].nnode;
+  gidx id = d->pend[0], nd[MAX_ELEM_NODES];
+  for (int a = 0; a < nn; a++) nd[a] = d->pend[1 + a];
+  d->npend = 0;
+  gidx prev = idmap_get(&d->elems, id);
+  if (prev >= 0) return ERR("element %lld is defined twice (first at line %d); element ids must be unique",
+                            (long long)id, d->elem_line[prev]);
+  CALL(check_element_geometry(d, id, d->etype, nd));
+  gidx e = m->nelem;
+  PUSH(m->elem_id, e); PUSH(m->etype, e); PUSH(m->esec, e); PUSH(m->sigma0, e); PUSH(d->elem_line, e);
+  m->eptr = grow(m->eptr, (size_t)e + 1, sizeof *m->eptr);
+  size_t need = (size_t)m->eptr[e] + (size_t)nn;
+  if (need > d->eind_cap) {
+    d->eind_cap = d->eind_cap ? 2 * d->eind_cap : 1024;
+    if (d->eind_cap < need) d->eind_cap = need;
+    m->eind = ps_realloc(m->eind, d->eind_cap * sizeof *m->eind);
+  }
+  m->elem_id[e] = id; m->etype[e] = d->etype; m->esec[e] = -1; m->sigma0[e] = 0;
+  d->elem_line[e] = d->pend_line;
+  memcpy(m->eind + m->eptr[e], nd, (size_t)nn * sizeof *nd);
+  m->eptr[e + 1] = m->eptr[e] + nn;
+  idmap_put(&d->elems, id, e);
+  if (d->elset >= 0) set_push(&m->elsets[d->elset], e);
+  m->nelem++;
+  return 0;
+}
+
+static int data_element(deck *d)
+{
+  int nn = deck_types[d->etype].nnode;
+  if (d->npend == 0) d->pend_line = d->line;
+  for (int f = 0; f < d->nfield; f++) {
+    if (d->npend == 1 + nn)
+      return ERR("element %lld of TYPE=%s has more than %d nodes", (long long)d->pend[0],
+                 deck_types[d->etype].name, nn);
+    if (d->npend == 0) CALL(parse_id(d, d->field[f], "element id", &d->pend[0]));
+    else {
+      char what[64];
+      snprintf(what, sizeof what, "element %lld node %d", (long long)d->pend[0], d->npend);
+      gidx id, i;
+      CALL(parse_id(d, d->field[f], what, &id));
+      i = idmap_get(&d->nodes, id);
+      if (i < 0) return ERR("element %lld refers to node %lld, which no *NODE before this line defines",
+                            (long long)d->pend[0], (long long)id);
+      d->pend[d->npend] = i;
+    }
+    d->npend++;
+  }
+  if (d->npend == 1 + nn) return element_finish(d);
+  if (d->trailing_comma) return 0; /* continued on the next line (Abaqus long element lines) */
+  return ERR("element %lld of TYPE=%s needs %d nodes, got %d (end the line with ',' to continue it)",
+             (long long)d->pend[0], deck_types[d->etype].name, nn, d->npend - 1);
+}
+
+static void set_add_marked(deck *d, set *s, gidx idx)
+{
+  if (d->mark[idx]) return;
+  d->mark[idx] = 1;
+  set_push(s, idx);
+}
+
+/* GENERATE range: ids first..last by step that are defined. Walk the range or the defined
+ * ids, whichever is shorter, so "1, 1e18, 1" cannot hang the reader. */
+static int set_generate(deck *d, set *s, gidx first, gidx last, gidx inc)
+{
+  const idmap *h = d->set_is_elem ? &d->elems : &d->nodes;
+  const gidx *ids = d->set_is_elem ? d->m->elem_id : d->m->node_id;
+  gidx ndef = d->set_is_elem ? d->m->nelem : d->m->nnode, before = s->n;
+  gidx count = (last - first) / inc + 1;
+  if (count <= 2 * ndef + 16) {
+    for (gidx k = 0; k < count; k++) {
+      gidx i = idmap_get(h, first + k * inc);
+      if (i >= 0) set_add_marked(d, s, i);
+    }
+  } else {
+    gidx *hit = ps_malloc((size_t)ndef * sizeof *hit), nhit = 0;
+    for (gidx i = 0; i < ndef; i++)
+      if (ids[i] >= first && ids[i] <= last && (ids[i] - first) % inc == 0) hit[nhit++] = ids[i];
+    /* ascending id order, as the range walk gives (shell sort: qsort would need no context either,
+     * but this keeps the file free of callbacks) */
+    for (gidx gap = nhit / 2; gap > 0; gap /= 2)
+      for (gidx a = gap; a < nhit; a++)
+        for (gidx b = a; b >= gap && hit[b - gap] > hit[b]; b -= gap) { gidx t = hit[b]; hit[b] = hit[b - gap]; hit[b - gap] = t; }
+    for (gidx a = 0; a < nhit; a++) set_add_marked(d, s, idmap_get(h, hit[a]));
+    free(hit);
+  }
+  if (s->n == before)
+    return ERR("GENERATE range %lld..%lld step %lld matches no defined %s", (long long)first,
+               (long long)last, (long long)inc, d->set_is_elem ? "element" : "node");
+  return 0;
+}
+
+static int data_set(deck *d)
+{
+  model *m = d->m;
+  set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
+  const char *kind = d->set_is_elem ? "element" : "node";
+  if (d->generate) {
+    CALL(need_fields(d, 2, 3, "first, last[, step]"));
+    gidx first, last, inc = 1;
+    CALL(parse_id(d, d->field[0], "GENERATE first", &first));
+    CALL(parse_id(d, d->field[1], "GENERATE last", &last));
+    if (d->nfield == 3) CALL(parse_id(d, d->field[2], "GENERATE step", &inc));
+    if (last < first) return ERR("GENERATE last %lld is below first %lld", (long long)last, (long long)first);
+    return set_generate(d, s, first, last, inc);
+  }
+  for (int f = 0; f < d->nfield; f++) {
+    const char *v = d->field[f];
+    if (looks_like_name(v)) {
+      int k = d->set_is_elem ? model_find_elset(m, v) : model_find_nset(m, v);
+      if (k < 0) return ERR("%s set '%.79s' is not defined before this line", kind, v);
+      if (k == d->set) continue;
+      const set *t = d->set_is_elem ? &m->elsets[k] : &m->nsets[k];
+      for (gidx i = 0; i < t->n; i++) set_add_marked(d, s, t->idx[i]);
+    } else {
+      gidx id, i;
+      CALL(parse_id(d, v, d->set_is_elem ? "element" : "node", &id));
+      i = idmap_get(d->set_is_elem ? &d->elems : &d->nodes, id);
+      if (i < 0) return ERR("%s %lld is not defined: no *%s before this line defines it", kind,
+                            (long long)id, d->set_is_elem ? "ELEMENT" : "NODE");
+      set_add_marked(d, s, i);
+    }
+  }
+  return 0;
+}
+
+static material *cur_mat(deck *d) { return &d->m->mats[d->mat]; }
+
+static int data_elastic(deck *d)
+{
+  CALL(need_fields(d, 2, 2, "2: E, nu"));
+  real E, nu;
+  CALL(parse_real(d, d->field[0], "Young's modulus E", &E));
+  CALL(parse_real(d, d->field[1], "Poisson's ratio nu", &nu));
+  if (E <= 0) return ERR("Young's modulus E = %g must be > 0", E);
+  if (nu <= -1 || nu > 0.5) return ERR("Poisson's ratio nu = %g must lie in (-1, 0.5]", nu);
+  cur_mat(d)->E = E; cur_mat(d)->nu = nu; cur_mat(d)->has_elastic = 1;
+  return 0;
+}
+
+static int data_density(deck *d)
+{
+  CALL(need_fields(d, 1, 1, "1: density"));
+  real rho;
+  CALL(parse_real(d, d->field[0], "density", &rho));
+  if (rho < 0) return ERR("density %g must be >= 0", rho);
+  cur_mat(d)->rho = rho;
+  return 0;
+}
+
+static int data_section(deck *d)
+{
+  static const char *what[] = {"thickness", "cross-section area", "mass"};
+  section *s = &d->m->secs[d->m->nsec - 1];
+  CALL(need_fields(d, 1, 1, s->kind == SEC_MEMBRANE ? "1: thickness" : s->kind == SEC_SOLID ? "1: area" : "1: mass"));
+  CALL(parse_real(d, d->field[0], what[s->kind], &s->value));
+  if (s->kind == SEC_MASS ? s->value < 0 : s->value <= 0)
+    return ERR("%s %g must be %s", what[s->kind], s->value, s->kind == SEC_MASS ? ">= 0" : "> 0");
+  return 0;
+}
+
+static int parse_dof(deck *d, const char *s, const char *what, int *dof)
+{
+  return parse_int(d, s, what, 1, 3, dof);
+}
+
+static void bc_push(bc **list, gidx *n, gidx node, int dof, real value)
+{
+  PUSH(*list, *n);
+  (*list)[(*n)++] = (bc){node, dof, value};
+}
+
+static int data_boundary(deck *d)
+{
+  model *m = d->m;
+  const gidx *nodes; gidx nn, one;
+  CALL(need_fields(d, 2, 4, "node or node set, first dof[, last dof[, value]] or node, ENCASTRE|PINNED"));
+  CALL(nodes_of(d, d->field[0], &nodes, &nn, &one));
+  int first, last;
+  real value = 0;
+  if (d->nfield == 2 && (strcasecmp(d->field[1], "ENCASTRE") == 0 || strcasecmp(d->field[1], "PINNED") == 0)) {
+    first = 1; last = 3;
+  } else {
+    CALL(parse_dof(d, d->field[1], "first dof", &first));
+    last = first;
+    if (d->nfield >= 3 && d->field[2][0]) CALL(parse_dof(d, d->field[2], "last dof", &last));
+    if (last < first) return ERR("last dof %d is below first dof %d", last, first);
+    if (d->nfield == 4) CALL(parse_real(d, d->field[3], "prescribed value", &value));
+  }
+  bc **list = d->in_step ? &cur_step(d)->bcs : &m->bcs;
+  gidx *n = d->in_step ? &cur_step(d)->nbc : &m->nbc;
+  for (gidx i = 0; i < nn; i++)
+    for (int k = first; k <= last; k++) bc_push(list, n, nodes[i], k - 1, value);
+  return 0;
+}
+
+static int data_cload(deck *d)
+{
+  const gidx *nodes; gidx nn, one;
+  CALL(need_fields(d, 3, 3, "3: node or node set, dof, value"));
+  CALL(nodes_of(d, d->field[0], &nodes, &nn, &one));
+  int dof;
+  real value;
+  CALL(parse_dof(d, d->field[1], "dof", &dof));
+  CALL(parse_real(d, d->field[2], "load", &value));
+  step *st = cur_step(d);
+  for (gidx i = 0; i < nn; i++) {
+    PUSH(st->cloads, st->ncload);
+    st->cloads[st->ncload++] = (cload){nodes[i], dof - 1, value, d->load_amp};
+  }
+  return 0;
+}
+
+static int data_dload(deck *d)
+{
+  model *m = d->m;
+  CALL(need_fields(d, 3, 6, "elset, P, p | elset, GRAV, g, nx, ny, nz | elset, DRAG, c[, vx, vy, vz]"));
+  dload L = {0, -1, 0, {0, 0, 0}, d->load_amp};
+  CALL(elset_of(d, d->field[0], &L.elset));
+  const char *lab = d->field[1];
+  if (strcasecmp(lab, "P") == 0) {
+    L.kind = DLOAD_P;
+    CALL(need_fields(d, 3, 3, "3: elset, P, pressure"));
+    CALL(parse_real(d, d->field[2], "pressure", &L.value));
+  } else if (strcasecmp(lab, "GRAV") == 0) {
+    L.kind = DLOAD_GRAV;
+    CALL(need_fields(d, 6, 6, "6: elset, GRAV, g, nx, ny, nz"));
+    CALL(parse_real(d, d->field[2], "gravity magnitude", &L.value));
+    for (int i = 0; i < 3; i++) CALL(parse_real(d, d->field[3 + i], "gravity direction", &L.dir[i]));
+    if (L.dir[0] == 0 && L.dir[1] == 0 && L.dir[2] == 0) return ERR("gravity direction (0, 0, 0) is zero; give nx, ny, nz");
+  } else if (strcasecmp(lab, "DRAG") == 0) {
+    L.kind = DLOAD_DRAG;
+    if (d->nfield != 3 && d->nfield != 6) CALL(need_fields(d, 7, 6, "3 or 6: elset, DRAG, c[, vx, vy, vz]"));
+    CALL(parse_real(d, d->field[2], "drag coefficient", &L.value));
+    if (L.value < 0) return ERR("drag coefficient %g must be >= 0", L.value);
+    for (int i = 0; i < 3 && d->nfield == 6; i++) CALL(parse_real(d, d->field[3 + i], "air velocity", &L.dir[i]));
+  } else {
+    return ERR("unknown *DLOAD type '%.40s'; use P, GRAV or DRAG", lab);
+  }
+  const set *s = &m->elsets[L.elset];
+  for (gidx i = 0; i < s->n; i++) {
+    int t = m->etype[s->idx[i]];
+    if (L.kind == DLOAD_P && !deck_types[t].membrane)
+      return ERR("*DLOAD P on element %lld of type %s: pressure acts on membranes (M3D3, M3D4, M3D9) only",
+                 (long long)m->elem_id[s->idx[i]], deck_types[t].name);
+    if (L.kind == DLOAD_DRAG && t != T_T3D2)
+      return ERR("*DLOAD DRAG on element %lld of type %s: drag acts on T3D2 cables only",
+                 (long long)m->elem_id[s->idx[i]], deck_types[t].name);
+  }
+  step *st = cur_step(d);
+  PUSH(st->dloads, st->ndload);
+  st->dloads[st->ndload++] = L;
+  return 0;
+}
+
+static int data_ic(deck *d)
+{
+  model *m = d->m;
+  if (d->ic_stress) {
+    CALL(need_fields(d, 2, 2, "2: element set or element, stress"));
+    stress_ic ic = {-1, 0, d->line};
+    CALL(elset_of(d, d->field[0], &ic.elset));
+    CALL(parse_real(d, d->field[1], "prestress", &ic.sigma));
+    PUSH(d->ics, d->nic);
+    d->ics[d->nic++] = ic;
+    return 0;
+  }
+  const gidx *nodes; gidx nn, one;
+  CALL(need_fields(d, 3, 3, "3: node or node set, dof, velocity"));
+  CALL(nodes_of(d, d->field[0], &nodes, &nn, &one));
+  int dof;
+  real v;
+  CALL(parse_dof(d, d->field[1], "dof", &dof));
+  CALL(parse_real(d, d->field[2], "velocity", &v));
+  for (gidx i = 0; i < nn; i++) bc_push(&m->init_vel, &m->niv, nodes[i], dof - 1, v);
+  return 0;
+}
+
+static int data_amplitude(deck *d)
+{
+  amplitude *a = &d->m->amps[d->amp];
+  for (int f = 0; f < d->nfield; f++) {
+    real v;
+    CALL(parse_real(d, d->field[f], d->amp_have_t ? "amplitude value" : "amplitude time", &v));
+    if (!d->amp_have_t) {
+      if (a->n > 0 && v <= a->t[a->n - 1])
+        return ERR("amplitude time %g does not increase (the previous time is %g); times must increase",
+                   v, a->t[a->n - 1]);
+      d->amp_t = v; d->amp_have_t = 1;
+      continue;
+    }
+    PUSH(a->t, a->n); PUSH(a->a, a->n);
+    a->t[a->n] = d->amp_t; a->a[a->n] = v; a->n++;
+    d->amp_have_t = 0;
+  }
+  return 0;
+}
+
+static int data_procedure(deck *d)
+{
+  step *st = cur_step(d);
+  CALL(need_fields(d, 2, 2, d->kw == K_DYNAMIC ? "2: time increment, step time" : "2: initial increment, step time"));
+  CALL(parse_real(d, d->field[0], "time increment", &st->dt));
+  CALL(parse_real(d, d->field[1], "step time", &st->total));
+  if (st->dt <= 0) return ERR("time increment %g must be > 0", st->dt);
+  if (st->total <= 0) return ERR("step time %g must be > 0", st->total);
+  if (st->dt > st->total) return ERR("time increment %g exceeds the step time %g", st->dt, st->total);
+  return 0;
+}
+
+static int data_nodeprint(deck *d)
+{
+  CALL(need_fields(d, 1, 1, "1: U"));
+  if (strcasecmp(d->field[0], "U") != 0)
+    return ERR("*NODE PRINT variable '%.40s' is not supported; only U (displacement) is", d->field[0]);
+  return 0;
+}
+
+static int data_heading(deck *d, const char *raw)
+{
+  char *h = d->m->heading;
+  size_t n = strlen(h);
+  if (n && n + 1 < sizeof d->m->heading) h[n++] = ' ';
+  snprintf(h + n, sizeof d->m->heading - n, "%s", raw);
+  return 0;
+}
+
+static int data_line(deck *d)
+{
+  switch (d->kw) {
+  case K_NODE: return data_node(d);
+  case K_ELEMENT: return data_element(d);
+  case K_NSET: case K_ELSET: return data_set(d);
+  case K_ELASTIC: return data_elastic(d);
+  case K_DENSITY: return data_density(d);
+  case K_MEMSEC: case K_SOLSEC: case K_MASS: return data_section(d);
+  case K_BOUNDARY: return data_boundary(d);
+  case K_CLOAD: return data_cload(d);
+  case K_DLOAD: return data_dload(d);
+  case K_IC: return data_ic(d);
+  case K_AMPLITUDE: return data_amplitude(d);
+  case K_DYNAMIC: case K_STATIC: return data_procedure(d);
+  case K_NODEPRINT: return data_nodeprint(d);
+  default: return 0;
+  }
+}
+
+/* ---- the end of a keyword block: counts and pending state ---- */
+static int block_end(deck *d)
+{
+  model *m = d->m;
+  int kl = d->kw_line;
+  switch (d->kw) {
+  case K_ELEMENT:
+    if (d->npend)
+      return derr(d, d->pend_line, "element %lld of TYPE=%s needs %d nodes, got %d: the line ends with ',' but no continuation line follows",
+                  (long long)d->pend[0], deck_types[d->etype].name, deck_types[d->etype].nnode, d->npend - 1);
+    if (d->elset >= 0 && m->elsets[d->elset].n == 0)
+      return derr(d, kl, "element set '%s' is empty: this *ELEMENT block has no data lines", m->elsets[d->elset].name);
+    break;
+  case K_NODE:
+    if (d->nset >= 0 && m->nsets[d->nset].n == 0)
+      return derr(d, kl, "node set '%s' is empty: this *NODE block has no data lines", m->nsets[d->nset].name);
+    break;
+  case K_NSET: case K_ELSET: {
+    set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
+    for (gidx i = 0; i < s->n; i++) d->mark[s->idx[i]] = 0;
+    if (s->n == 0) return derr(d, kl, "%s set '%s' is empty; give at least one member", d->set_is_elem ? "element" : "node", s->name);
+    break;
+  }
+  case K_ELASTIC: case K_DENSITY: case K_MEMSEC: case K_SOLSEC: case K_MASS:
+  case K_DYNAMIC: case K_STATIC: case K_NODEPRINT:
+    if (d->ndata != 1) {
+      static const char *form[] = {[K_ELASTIC] = "E, nu", [K_DENSITY] = "density", [K_MEMSEC] = "thickness",
+        [K_SOLSEC] = "area", [K_MASS] = "mass", [K_DYNAMIC] = "time increment, step time",
+        [K_STATIC] = "initial increment, step time", [K_NODEPRINT] = "U"};
+      return derr(d, kl, "*%s needs exactly one data line (%s), found %d", kwname(d->kw), form[d->kw], d->ndata);
+    }
+    break;
+  case K_BOUNDARY: case K_CLOAD: case K_DLOAD: case K_IC:
+    if (d->ndata == 0) return derr(d, kl, "*%s has no data lines", kwname(d->kw));
+    break;
+  case K_AMPLITUDE:
+    if (d->amp_have_t) return derr(d, kl, "amplitude '%s' ends with a time that has no value; give t, a pairs", m->amps[d->amp].name);
+    if (m->amps[d->amp].n == 0) return derr(d, kl, "amplitude '%s' has no points; give t, a pairs", m->amps[d->amp].name);
+    break;
+  default: break;
+  }
+  return 0;
+}
+
+/* ---- the end of the model data: sections, prestress, global checks ---- */
+static int model_finish(deck *d)
+{
+  model *m = d->m;
+  d->model_done = 1;
+  if (m->nnode == 0) return derr(d, 0, "the deck defines no nodes: add a *NODE block before the first *STEP");
+  if (m->nelem == 0) return derr(d, 0, "the deck defines no elements: add an *ELEMENT block before the first *STEP");
+  static const char *secname[] = {"*MEMBRANE SECTION", "*SOLID SECTION", "*MASS"};
+  for (int k = 0; k < m->nsec; k++) {
+    section *s = &m->secs[k];
+    int line = s->line;
+    s->elset = model_find_elset(m, d->secnames[k].elset);
+    if (s->elset < 0)
+      return derr(d, line, "%s refers to element set '%s', which no *ELSET or *ELEMENT, ELSET= defines",
+                  secname[s->kind], d->secnames[k].elset);
+    if (s->kind != SEC_MASS) {
+      s->material = model_find_material(m, d->secnames[k].mat);
+      if (s->material < 0)
+        return derr(d, line, "%s refers to material '%s', which no *MATERIAL defines", secname[s->kind], d->secnames[k].mat);
+      if (!m->mats[s->material].has_elastic)
+        return derr(d, line, "material '%s' used by this %s has no *ELASTIC (E, nu)", m->mats[s->material].name, secname[s->kind]);
+    }
+    const set *es = &m->elsets[s->elset];
+    for (gidx i = 0; i < es->n; i++) {
+      gidx e = es->idx[i];
+      int t = m->etype[e];
+      int ok = s->kind == SEC_MEMBRANE ? deck_types[t].membrane : s->kind == SEC_SOLID ? t == T_T3D2 : t == T_MASS;
+      if (!ok)
+        return derr(d, line, "%s covers element %lld of type %s; use %s for it", secname[s->kind],
+                    (long long)m->elem_id[e], deck_types[t].name,
+                    deck_types[t].membrane ? "*MEMBRANE SECTION" : t == T_T3D2 ? "*SOLID SECTION" : "*MASS");
+      if (m->esec[e] >= 0)
+        return derr(d, line, "element %lld is already covered by the section at line %d; each element needs exactly one section",
+                    (long long)m->elem_id[e], m->secs[m->esec[e]].line);
+      m->esec[e] = k;
+    }
+  }
+  for (gidx e = 0; e < m->nelem; e++)
+    if (m->esec[e] < 0) {
+      int t = m->etype[e];
+      return derr(d, d->elem_line[e], "element %lld (TYPE=%s) has no section: put it in an element set that a %s names",
+                  (long long)m->elem_id[e], deck_types[t].name,
+                  deck_types[t].membrane ? "*MEMBRANE SECTION" : t == T_T3D2 ? "*SOLID SECTION" : "*MASS");
+    }
+  for (int k = 0; k < d->nic; k++) {
+    const set *es = &m->elsets[d->ics[k].elset];
+    for (gidx i = 0; i < es->n; i++) {
+      gidx e = es->idx[i];
+      if (!deck_types[m->etype[e]].membrane)
+        return derr(d, d->ics[k].line, "TYPE=STRESS applies to membranes only; element %lld is %s",
+                    (long long)m->elem_id[e], deck_types[m->etype[e]].name);
+      m->sigma0[e] = d->ics[k].sigma;
+    }
+  }
+  return 0;
+}
+
+/* One entry per node and dof, the last given value winning (as Abaqus replaces a repeated
+ * boundary condition), in the order of first mention. */
+static void bc_dedup(deck *d, bc *list, gidx *n)
+{
+  if (*n == 0) return;
+  gidx *pos = ps_malloc((size_t)d->m->nnode * 3 * sizeof *pos), k = 0;
+  for (gidx i = 0; i < 3 * d->m->nnode; i++) pos[i] = -1;
+  for (gidx i = 0; i < *n; i++) {
+    gidx key = 3 * list[i].node + list[i].dof;
+    if (pos[key] >= 0) list[pos[key]].value = list[i].value;
+    else { pos[key] = k; list[k++] = list[i]; }
+  }
+  *n = k;
+  free(pos);
+}
+
+static void cload_dedup(deck *d, cload *list, gidx *n)
+{
+  if (*n == 0) return;
+  gidx *pos = ps_malloc((size_t)d->m->nnode * 3 * sizeof *pos), k = 0;
+  for (gidx i = 0; i < 3 * d->m->nnode; i++) pos[i] = -1;
+  for (gidx i = 0; i < *n; i++) {
+    gidx key = 3 * list[i].node + list[i].dof;
+    if (pos[key] >= 0) list[pos[key]] = list[i];
+    else { pos[key] = k; list[k++] = list[i]; }
+  }
+  *n = k;
+  free(pos);
+}
+
+/* ---- keyword lines ---- */
+static int parse_keyword_line(deck *d, char *s, char *kwbuf, size_t kwlen)
+{
+  split_fields(d, s + 1); /* past the '*' */
+  snprintf(kwbuf, kwlen, "%s", d->field[0]);
+  normalize(kwbuf);
+  d->nprm = 0;
+  for (int f = 1; f < d->nfield; f++) {
+    char *p = d->field[f], *eq = strchr(p, '=');
+    if (!*p) return ERR("empty parameter between commas on the *%.40s line", kwbuf);
+    if (d->nprm == MAX_PARAMS) return ERR("too many parameters on the *%.40s line (at most %d)", kwbuf, MAX_PARAMS);
+    param *q = &d->prm[d->nprm];
+    if (eq) { *eq = '\0'; q->value = trim(eq + 1); } else q->value = NULL;
+    p = trim(p);
+    if (strlen(p) >= sizeof q->name) return ERR("parameter name '%.40s...' is too long", p);
+    snprintf(q->name, sizeof q->name, "%s", p);
+    normalize(q->name);
+    if (!q->name[0]) return ERR("parameter with no name ('=%.40s') on the *%.40s line", q->value, kwbuf);
+    for (int i = 0; i < d->nprm; i++)
+      if (strcmp(d->prm[i].name, q->name) == 0) return ERR("parameter %s is given twice", q->name);
+    d->nprm++;
+  }
+  return 0;
+}
+
+static int check_params(deck *d)
+{
+  const keyword_def *k = &deck_keywords[d->kw];
+  for (int i = 0; i < d->nprm; i++) {
+    int ok = 0;
+    for (int j = 0; j < 7 && k->params[j]; j++) {
+      size_t len = strlen(k->params[j]);
+      int flag = k->params[j][len - 1] == '!';
+      if (strncmp(k->params[j], d->prm[i].name, flag ? len - 1 : len) != 0 || d->prm[i].name[flag ? len - 1 : len]) continue;
+      if (flag && d->prm[i].value) return ERR("parameter %s of *%s takes no value", d->prm[i].name, k->name);
+      if (!flag && !d->prm[i].value && strcmp(d->prm[i].name, "NLGEOM") != 0)
+        return ERR("parameter %s of *%s needs a value (%s=...)", d->prm[i].name, k->name, d->prm[i].name);
+      if (!flag && d->prm[i].value && !d->prm[i].value[0])
+        return ERR("parameter %s of *%s has an empty value", d->prm[i].name, k->name);
+      ok = 1;
+      break;
+    }
+    if (!ok) {
+      char list[256] = "";
+      for (int j = 0; j < 7 && k->params[j]; j++) {
+        size_t n = strlen(list);
+        snprintf(list + n, sizeof list - n, "%s%.*s", j ? ", " : "", (int)strcspn(k->params[j], "!"), k->params[j]);
+      }
+      if (!list[0]) return ERR("*%s takes no parameters, got %.40s", k->name, d->prm[i].name);
+      return ERR("unknown parameter %.40s for *%s (accepted: %s)", d->prm[i].name, k->name, list);
+    }
+  }
+  return 0;
+}
+
+static int param_real(deck *d, const char *name, real *out, int *given)
+{
+  const char *v = param_get(d, name);
+  *given = v != NULL;
+  return v ? parse_real(d, v, name, out) : 0;
+}
+
+static int param_intv(deck *d, const char *name, int lo, int *out)
+{
+  const char *v = param_get(d, name);
+  return v ? parse_int(d, v, name, lo, INT_MAX, out) : 0;
+}
+
+static int kw_solver(deck *d, solver_opts *o)
+{
+  int g;
+  real v;
+  CALL(param_real(d, "NEWTON TOL", &v, &g));
+  if (g) { if (v <= 0) return ERR("NEWTON TOL %g must be > 0", v); o->newton_tol = v; }
+  CALL(param_real(d, "GMRES TOL", &v, &g));
+  if (g) { if (v <= 0 || v >= 1) return ERR("GMRES TOL %g must lie in (0, 1)", v); o->gmres_tol = v; }
+  CALL(param_intv(d, "MAX ITER", 1, &o->max_iter));
+  CALL(param_intv(d, "RESTART", 1, &o->restart));
+  CALL(param_intv(d, "MAX GMRES", 1, &o->max_gmres));
+  const char *p = param_get(d, "PRECONDITIONER");
+  if (p) {
+    if (strcasecmp(p, "JACOBI") == 0) o->precond = PRECOND_JACOBI;
+    else if (strcasecmp(p, "AMG") == 0) o->precond = PRECOND_AMG;
+    else return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI or AMG", p);
+  }
+  return 0;
+}
+
+static int kw_begin(deck *d)
+{
+  model *m = d->m;
+  const char *v;
+  int created;
+  if (d->kw != K_ELASTIC && d->kw != K_DENSITY && d->kw != K_DAMPING && d->kw != K_NOCOMP) d->mat = -1;
+  switch (d->kw) {
+  case K_NODE:
+    d->nset = -1;
+    if ((v = param_get(d, "NSET"))) { CALL(check_name(d, v, "node set name")); d->nset = set_find_or_create(d, 0, v, &created); }
+    break;
+  case K_ELEMENT:
+    CALL(param_need(d, "TYPE", &v));
+    if ((d->etype = deck_type_from_name(v)) < 0)
+      return ERR("element TYPE=%.40s is unknown; use M3D3, M3D4, M3D9, T3D2 or MASS", v);
+    d->elset = -1; d->npend = 0;
+    if ((v = param_get(d, "ELSET"))) { CALL(check_name(d, v, "element set name")); d->elset = set_find_or_create(d, 1, v, &created); }
+    break;
+  case K_NSET: case K_ELSET:
+    d->set_is_elem = d->kw == K_ELSET;
+    CALL(param_need(d, d->set_is_elem ? "ELSET" : "NSET", &v));
+    CALL(check_name(d, v, d->set_is_elem ? "element set name" : "node set name"));
+    d->generate = param_get(d, "GENERATE") != NULL;
+    d->set = set_find_or_create(d, d->set_is_elem, v, &created);
+    mark_fit(d, (size_t)(d->set_is_elem ? m->nelem : m->nnode));
+    {
+      const set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
+      for (gidx i = 0; i < s->n; i++) d->mark[s->idx[i]] = 1;
+    }
+    break;
+  case K_MATERIAL:
+    CALL(param_need(d, "NAME", &v));
+    CALL(check_name(d, v, "material name"));
+    if (model_find_material(m, v) >= 0) return ERR("material '%.79s' is defined twice", v);
+    PUSH(m->mats, m->nmat);
+    memset(&m->mats[m->nmat], 0, sizeof m->mats[0]);
+    snprintf(m->mats[m->nmat].name, MODEL_NAME_LEN, "%s", v);
+    d->mat = m->nmat++;
+    break;
+  case K_ELASTIC: case K_DENSITY: case K_DAMPING: case K_NOCOMP:
+    if (d->mat < 0) return ERR("*%s is a material option: put it right after a *MATERIAL line (or another of its options)", kwname(d->kw));
+    if (d->kw == K_ELASTIC && cur_mat(d)->has_elastic) return ERR("material '%s' has *ELASTIC twice", cur_mat(d)->name);
+    if (d->kw == K_DAMPING) {
+      CALL(param_need(d, "ALPHA", &v));
+      real a;
+      CALL(parse_real(d, v, "damping ALPHA", &a));
+      if (a < 0) return ERR("damping ALPHA=%g must be >= 0", a);
+      cur_mat(d)->damping = a;
+    }
+    if (d->kw == K_NOCOMP) cur_mat(d)->no_compression = 1;
+    break;
+  case K_MEMSEC: case K_SOLSEC: case K_MASS: {
+    const char *es, *mat = "";
+    CALL(param_need(d, "ELSET", &es));
+    CALL(check_name(d, es, "element set name"));
+    if (d->kw != K_MASS) { CALL(param_need(d, "MATERIAL", &mat)); CALL(check_name(d, mat, "material name")); }
+    PUSH(m->secs, m->nsec);
+    PUSH(d->secnames, m->nsec);
+    m->secs[m->nsec] = (section){d->kw == K_MEMSEC ? SEC_MEMBRANE : d->kw == K_SOLSEC ? SEC_SOLID : SEC_MASS, -1, -1, 0, d->line};
+    snprintf(d->secnames[m->nsec].elset, MODEL_NAME_LEN, "%s", es);
+    snprintf(d->secnames[m->nsec].mat, MODEL_NAME_LEN, "%s", mat);
+    m->nsec++;
+    break;
+  }
+  case K_IC:
+    CALL(param_need(d, "TYPE", &v));
+    if (strcasecmp(v, "VELOCITY") == 0) d->ic_stress = 0;
+    else if (strcasecmp(v, "STRESS") == 0) d->ic_stress = 1;
+    else return ERR("*INITIAL CONDITIONS TYPE=%.40s is unknown; use VELOCITY or STRESS", v);
+    break;
+  case K_AMPLITUDE:
+    CALL(param_need(d, "NAME", &v));
+    CALL(check_name(d, v, "amplitude name"));
+    if (model_find_amplitude(m, v) >= 0) return ERR("amplitude '%.79s' is defined twice", v);
+    PUSH(m->amps, m->namp);
+    memset(&m->amps[m->namp], 0, sizeof m->amps[0]);
+    snprintf(m->amps[m->namp].name, MODEL_NAME_LEN, "%s", v);
+    d->amp = m->namp++;
+    d->amp_have_t = 0;
+    break;
+  case K_STEP:
+    if ((v = param_get(d, "NLGEOM")) && v[0] && strcasecmp(v, "YES") != 0)
+      return ERR("NLGEOM=%.40s: parasol is always geometrically nonlinear; write NLGEOM or NLGEOM=YES", v);
+    if (!d->model_done) CALL(model_finish(d));
+    PUSH(m->steps, m->nstep);
+    memset(&m->steps[m->nstep], 0, sizeof m->steps[0]);
+    m->steps[m->nstep].kind = -1;
+    m->steps[m->nstep].line = d->line;
+    m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT};
+    m->nstep++;
+    d->in_step = 1; d->step_line = d->line;
+    break;
+  case K_ENDSTEP: {
+    step *st = cur_step(d);
+    if (st->kind < 0) return derr(d, d->line, "the step opened at line %d has no *DYNAMIC or *STATIC", st->line);
+    bc_dedup(d, st->bcs, &st->nbc);
+    cload_dedup(d, st->cloads, &st->ncload);
+    d->in_step = 0;
+    break;
+  }
+  case K_DYNAMIC: case K_STATIC: {
+    step *st = cur_step(d);
+    if (st->kind >= 0) return ERR("the step opened at line %d already has a *%s; one procedure per step",
+                                  st->line, st->kind == STEP_DYNAMIC ? "DYNAMIC" : "STATIC");
+    st->kind = d->kw == K_DYNAMIC ? STEP_DYNAMIC : STEP_STATIC;
+    st->alpha = 0;
+    if (d->kw == K_DYNAMIC && (v = param_get(d, "ALPHA"))) {
+      CALL(parse_real(d, v, "ALPHA", &st->alpha));
+      if (st->alpha < -1.0 / 3.0 - 1e-12 || st->alpha > 0)
+        return ERR("HHT ALPHA=%g must lie in [-1/3, 0]", st->alpha);
+    }
+    break;
+  }
+  case K_DLOAD: case K_CLOAD:
+    d->load_amp = -1;
+    if ((v = param_get(d, "AMPLITUDE")) && (d->load_amp = model_find_amplitude(m, v)) < 0)
+      return ERR("AMPLITUDE=%.79s is not defined: no *AMPLITUDE before this line has that name", v);
+    break;
+  case K_SOLVER:
+    CALL(kw_solver(d, d->in_step ? &cur_step(d)->solver : &m->solver));
+    break;
+  case K_OUTPUT: {
+    int f;
+    CALL(param_need(d, "FREQUENCY", &v));
+    CALL(parse_int(d, v, "FREQUENCY", 1, INT_MAX, &f));
+    if (d->in_step) cur_step(d)->output_freq = f; else m->output_freq = f;
+    break;
+  }
+  case K_NODEPRINT: {
+    node_print p = {-1, 1};
+    CALL(param_need(d, "NSET", &v));
+    if ((p.nset = model_find_nset(m, v)) < 0)
+      return ERR("NSET=%.79s is not defined: no *NSET or *NODE, NSET= defines it", v);
+    CALL(param_intv(d, "FREQUENCY", 1, &p.freq));
+    node_print **list = d->in_step ? &cur_step(d)->prints : &m->prints;
+    int *n = d->in_step ? &cur_step(d)->nprint : &m->nprint;
+    PUSH(*list, *n);
+    (*list)[(*n)++] = p;
+    break;
+  }
+  default: break;
+  }
+  return 0;
+}
+
+static int keyword_line(deck *d, char *s)
+{
+  char name[128];
+  CALL(block_end(d));
+  CALL(parse_keyword_line(d, s, name, sizeof name));
+  int kw = -1;
+  for (int k = 1; k < NKEYWORDS; k++)
+    if (strcmp(name, deck_keywords[k].name) == 0) { kw = k; break; }
+  if (kw < 0) {
+    if (!name[0]) return ERR("a '*' with no keyword name");
+    return ERR("unknown keyword *%.40s (see docs/INPUT.md for the keywords parasol reads)", name);
+  }
+  d->kw = kw; d->kw_line = d->line; d->ndata = 0;
+  d->nkeywords++;
+  int where = deck_keywords[kw].where;
+  if (kw == K_STEP && d->in_step)
+    return ERR("*STEP inside the step opened at line %d: close that one with *END STEP first", d->step_line);
+  if (kw == K_ENDSTEP && !d->in_step) return ERR("*END STEP without a *STEP");
+  if (where == W_STEP && !d->in_step) return ERR("*%s belongs inside a step: put it between *STEP and *END STEP", name);
+  if (where == W_MODEL && kw != K_STEP && d->in_step)
+    return ERR("*%s is model data: it cannot appear inside a step (opened at line %d)", name, d->step_line);
+  if (where == W_MODEL && kw != K_STEP && d->model_done)
+    return ERR("*%s is model data: put it before the first *STEP", name);
+  CALL(check_params(d));
+  return kw_begin(d);
+}
+
+/* ---- the line loop ---- */
+static int deck_parse(deck *d, const char *buf, size_t len)
+{
+  model *m = d->m;
+  if (len > DECK_MAX_BYTES) return derr(d, 0, "the deck is larger than %zu bytes", DECK_MAX_BYTES);
+  size_t pos = 0;
+  if (len >= 3 && (unsigned char)buf[0] == 0xEF && (unsigned char)buf[1] == 0xBB && (unsigned char)buf[2] == 0xBF) pos = 3;
+  d->buf = ps_malloc(DECK_MAX_LINE + 2);
+  d->field = ps_malloc((DECK_MAX_LINE + 2) * sizeof *d->field); /* commas + 1 */
+  while (pos < len) {
+    size_t end = pos;
+    while (end < len && buf[end] != '\n') end++;
+    d->line++;
+    size_t n = end - pos;
+    if (n && buf[pos + n - 1] == '\r') n--;
+    if (n > DECK_MAX_LINE) return ERR("line is %zu characters long; the limit is %d", n, DECK_MAX_LINE);
+    for (size_t i = 0; i < n; i++) {
+      unsigned char c = (unsigned char)buf[pos + i];
+      if ((c < 0x20 && c != '\t') || c == 0x7f)
+        return ERR("byte 0x%02x at column %zu: a deck is plain text (is this a binary file?)", c, i + 1);
+    }
+    memcpy(d->buf, buf + pos, n);
+    d->buf[n] = '\0';
+    pos = end + 1;
+    char *s = d->buf;
+    while (is_blank(*s)) s++;
+    if (!*s) continue;
+    if (s[0] == '*' && s[1] == '*') continue;
+    if (s[0] == '*') { CALL(keyword_line(d, s)); continue; }
+    if (d->kw == K_NONE) return ERR("data line before any keyword (a keyword line starts with '*')");
+    d->ndata++;
+    if (d->kw == K_HEADING) { CALL(data_heading(d, trim(s))); continue; }
+    static const char nodata[] = {[K_MATERIAL] = 1, [K_DAMPING] = 1, [K_NOCOMP] = 1, [K_STEP] = 1,
+                                  [K_ENDSTEP] = 1, [K_SOLVER] = 1, [K_OUTPUT] = 1, [K_NODEPRINT] = 0};
+    if (d->kw < (int)sizeof nodata && nodata[d->kw]) return ERR("*%s takes no data lines", kwname(d->kw));
+    if (d->ndata > 1 && (d->kw == K_ELASTIC || d->kw == K_DENSITY || d->kw == K_MEMSEC || d->kw == K_SOLSEC ||
+                         d->kw == K_MASS || d->kw == K_DYNAMIC || d->kw == K_STATIC || d->kw == K_NODEPRINT))
+      return ERR("*%s takes exactly one data line; this is a second one", kwname(d->kw));
+    split_fields(d, s);
+    CALL(data_line(d));
+  }
+  if (d->nkeywords == 0) return derr(d, 0, "the deck is empty: no keyword lines");
+  CALL(block_end(d));
+  if (d->in_step) return derr(d, d->step_line, "the step opened here is not closed: add *END STEP");
+  if (!d->model_done) CALL(model_finish(d));
+  if (m->nstep == 0) return derr(d, 0, "the deck has no step: add *STEP, a *DYNAMIC or *STATIC line, and *END STEP");
+  bc_dedup(d, m->bcs, &m->nbc);
+  bc_dedup(d, m->init_vel, &m->niv);
+  model_build_maps(m);
+  return 0;
+}
+
+int deck_read_buffer(const char *name, const char *buf, size_t len, model *m)
+{
+  model_init(m);
+  deck d;
+  memset(&d, 0, sizeof d);
+  d.path = name;
+  d.m = m;
+  d.mat = -1;
+  d.nset = d.elset = -1;
+  snprintf(m->path, sizeof m->path, "%s", name);
+  m->eptr = grow(NULL, 0, sizeof *m->eptr);
+  m->eptr[0] = 0;
+  int rc = deck_parse(&d, buf, len);
+  free(d.buf); free(d.field);
+  idmap_free(&d.nodes); idmap_free(&d.elems);
+  free(d.node_line); free(d.elem_line); free(d.mark); free(d.secnames); free(d.ics);
+  if (rc) model_destroy(m);
+  return rc;
+}
+
+int deck_read(const char *path, model *m)
+{
+  model_init(m);
+  FILE *f = fopen(path, "rb");
+  if (!f) return ps_error(PS_EINPUT, "%s: cannot open the deck: %s", path, strerror(errno));
+  size_t cap = 1 << 16, len = 0;
+  char *buf = ps_malloc(cap);
+  for (;;) {
+    if (len == cap) {
+      if (cap > DECK_MAX_BYTES) { free(buf); fclose(f); return ps_error(PS_EINPUT, "%s: the deck is larger than %zu bytes", path, DECK_MAX_BYTES); }
+      cap *= 2;
+      buf = ps_realloc(buf, cap);
+    }
+    size_t got = fread(buf + len, 1, cap - len, f);
+    len += got;
+    if (got == 0) break;
+  }
+  int bad = ferror(f);
+  int e = errno;
+  fclose(f);
+  if (bad) { free(buf); return ps_error(PS_EINPUT, "%s: cannot read the deck: %s", path, strerror(e)); }
+  int rc = deck_read_buffer(path, buf, len, m);
+  free(buf);
+  return rc;
+}
