@@ -13,18 +13,18 @@ static int nfail = 0;
   printf(__VA_ARGS__); printf("\n"); } } while (0)
 
 static unsigned long long rng_state = 88172645463325252ull;
-static real rnd(void) /* uniform in [-1, 1) */
+static __attribute__((unused)) real rnd(void) /* uniform in [-1, 1) */
 {
   rng_state ^= rng_state << 13; rng_state ^= rng_state >> 7; rng_state ^= rng_state << 17;
   return (real)(rng_state >> 11) * (2.0 / 9007199254740992.0) - 1.0;
 }
-static real norm(int n, const real *a)
+static __attribute__((unused)) real norm(int n, const real *a)
 { real s = 0; for (int i = 0; i < n; i++) s += a[i] * a[i]; return sqrt(s); }
-static real diffnorm(int n, const real *a, const real *b)
+static __attribute__((unused)) real diffnorm(int n, const real *a, const real *b)
 { real s = 0; for (int i = 0; i < n; i++) s += (a[i] - b[i]) * (a[i] - b[i]); return sqrt(s); }
 
 /* rotation matrix from an axis (normalized here) and an angle */
-static void rotation(real ax, real ay, real az, real ang, real Q[9])
+static __attribute__((unused)) void rotation(real ax, real ay, real az, real ang, real Q[9])
 {
   const real l = sqrt(ax * ax + ay * ay + az * az); ax /= l; ay /= l; az /= l;
   const real c = cos(ang), s = sin(ang), C = 1 - c;
@@ -33,11 +33,11 @@ static void rotation(real ax, real ay, real az, real ang, real Q[9])
                      az * ax * C - ay * s, az * ay * C + ax * s, c + az * az * C};
   memcpy(Q, q, sizeof q);
 }
-static void matvec3(const real Q[9], const real *v, real *w)
+static __attribute__((unused)) void matvec3(const real Q[9], const real *v, real *w)
 { for (int i = 0; i < 3; i++) w[i] = Q[3 * i] * v[0] + Q[3 * i + 1] * v[1] + Q[3 * i + 2] * v[2]; }
 
 /* parametric node positions of a membrane type (T3: unit triangle, Q4/Q9: [-1,1]^2) */
-static void node_params(int type, real *xi, real *eta)
+static __attribute__((unused)) void node_params(int type, real *xi, real *eta)
 {
   static const real t3[6] = {0, 0, 1, 0, 0, 1};
   static const real q9[18] = {-1, -1, 1, -1, 1, 1, -1, 1, 0, -1, 1, 0, 0, 1, -1, 0, 0, 0};
@@ -49,7 +49,7 @@ static void node_params(int type, real *xi, real *eta)
 }
 /* A membrane in its local plane (size ~1), optionally distorted and curved (z bump), then
  * rotated by Q and shifted: Xl[3n] the local (unrotated) coordinates, X[3n] the placed ones. */
-static void make_element(int type, real distort, real bump, const real Q[9], real *Xl, real *X)
+static __attribute__((unused)) void make_element(int type, real distort, real bump, const real Q[9], real *Xl, real *X)
 {
   real xi[9], eta[9];
   node_params(type, xi, eta);
@@ -64,7 +64,7 @@ static void make_element(int type, real distort, real bump, const real Q[9], rea
   }
 }
 /* u = Q (Fd - I) Xl + jitter * random */
-static void deform(int nn, const real Fd[9], const real Q[9], const real *Xl, real jitter, real *u)
+static __attribute__((unused)) void deform(int nn, const real Fd[9], const real Q[9], const real *Xl, real jitter, real *u)
 {
   for (int a = 0; a < nn; a++) {
     real d[3], w[3];

@@ -1,0 +1,140 @@
+/* t003_membrane_patch: a uniform in-plane stretch of a flat, distorted element in a general 3-D
+ * orientation gives at every Gauss point the analytic Green strain and SVK stress (compared
+ * as principal values and invariants, since the local frame follows G1); an element aligned
+ * with its frame gives the analytic components; areas match the shoelace area. */
+/* ---- test helpers (each kernel test carries its own copy: tests are single files) ---- */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../kernels/kernel.h"
+
+static int nfail = 0;
+#define EXPECT(cond, ...) do { if (!(cond)) { nfail++; printf("%s:%d: ", __FILE__, __LINE__); \
+  printf(__VA_ARGS__); printf("\n"); } } while (0)
+
+static unsigned long long rng_state = 88172645463325252ull;
+static __attribute__((unused)) real rnd(void) /* uniform in [-1, 1) */
+{
+  rng_state ^= rng_state << 13; rng_state ^= rng_state >> 7; rng_state ^= rng_state << 17;
+  return (real)(rng_state >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+static __attribute__((unused)) real norm(int n, const real *a)
+{ real s = 0; for (int i = 0; i < n; i++) s += a[i] * a[i]; return sqrt(s); }
+static __attribute__((unused)) real diffnorm(int n, const real *a, const real *b)
+{ real s = 0; for (int i = 0; i < n; i++) s += (a[i] - b[i]) * (a[i] - b[i]); return sqrt(s); }
+
+/* rotation matrix from an axis (normalized here) and an angle */
+static __attribute__((unused)) void rotation(real ax, real ay, real az, real ang, real Q[9])
+{
+  const real l = sqrt(ax * ax + ay * ay + az * az); ax /= l; ay /= l; az /= l;
+  const real c = cos(ang), s = sin(ang), C = 1 - c;
+  const real q[9] = {c + ax * ax * C, ax * ay * C - az * s, ax * az * C + ay * s,
+                     ay * ax * C + az * s, c + ay * ay * C, ay * az * C - ax * s,
+                     az * ax * C - ay * s, az * ay * C + ax * s, c + az * az * C};
+  memcpy(Q, q, sizeof q);
+}
+static __attribute__((unused)) void matvec3(const real Q[9], const real *v, real *w)
+{ for (int i = 0; i < 3; i++) w[i] = Q[3 * i] * v[0] + Q[3 * i + 1] * v[1] + Q[3 * i + 2] * v[2]; }
+
+/* parametric node positions of a membrane type (T3: unit triangle, Q4/Q9: [-1,1]^2) */
+static __attribute__((unused)) void node_params(int type, real *xi, real *eta)
+{
+  static const real t3[6] = {0, 0, 1, 0, 0, 1};
+  static const real q9[18] = {-1, -1, 1, -1, 1, 1, -1, 1, 0, -1, 1, 0, 0, 1, -1, 0, 0, 0};
+  const int nn = kernel_nnode(type);
+  for (int a = 0; a < nn; a++) {
+    xi[a] = type == ELEM_M3D3 ? t3[2 * a] : q9[2 * a];
+    eta[a] = type == ELEM_M3D3 ? t3[2 * a + 1] : q9[2 * a + 1];
+  }
+}
+/* A membrane in its local plane (size ~1), optionally distorted and curved (z bump), then
+ * rotated by Q and shifted: Xl[3n] the local (unrotated) coordinates, X[3n] the placed ones. */
+static __attribute__((unused)) void make_element(int type, real distort, real bump, const real Q[9], real *Xl, real *X)
+{
+  real xi[9], eta[9];
+  node_params(type, xi, eta);
+  const int nn = kernel_nnode(type);
+  const real sc = type == ELEM_M3D3 ? 1.0 : 0.5;
+  for (int a = 0; a < nn; a++) {
+    real x = sc * xi[a] + distort * (0.3 * xi[a] * eta[a] + 0.1 * rnd());
+    real y = sc * eta[a] + distort * (0.2 * xi[a] + 0.1 * rnd());
+    Xl[3 * a] = x; Xl[3 * a + 1] = y; Xl[3 * a + 2] = bump * (x * x - 0.5 * y * y + 0.3 * x * y);
+    matvec3(Q, Xl + 3 * a, X + 3 * a);
+    X[3 * a] += 0.7; X[3 * a + 1] -= 1.3; X[3 * a + 2] += 2.1;
+  }
+}
+/* u = Q (Fd - I) Xl + jitter * random */
+static __attribute__((unused)) void deform(int nn, const real Fd[9], const real Q[9], const real *Xl, real jitter, real *u)
+{
+  for (int a = 0; a < nn; a++) {
+    real d[3], w[3];
+    matvec3(Fd, Xl + 3 * a, d);
+    for (int i = 0; i < 3; i++) d[i] -= Xl[3 * a + i];
+    matvec3(Q, d, w);
+    for (int i = 0; i < 3; i++) u[3 * a + i] = w[i] + jitter * rnd();
+  }
+}
+
+static void principal2(real a, real b, real c, real *l1, real *l2)
+{ const real m = 0.5 * (a + b), d = 0.5 * (a - b), R = sqrt(d * d + c * c); *l1 = m + R; *l2 = m - R; }
+
+int main(void)
+{
+  const int types[3] = {ELEM_M3D3, ELEM_M3D4, ELEM_M3D9};
+  real Q[9];
+  rotation(0.5, -0.3, 0.81, 1.9, Q);
+  const real E = 2.068e8, nu = 0.3, t = 3.048e-5, sig0 = 1000.0;
+  const real Fd[9] = {1.06, 0.03, 0, 0.01, 0.98, 0, 0, 0, 1}; /* in-plane F */
+  /* analytic: C = Fd^T Fd (2x2), E = (C - I)/2, S = D E + sig0 I */
+  real C11 = 0, C22 = 0, C12 = 0;
+  for (int k = 0; k < 2; k++) { C11 += Fd[3 * k] * Fd[3 * k]; C22 += Fd[3 * k + 1] * Fd[3 * k + 1]; C12 += Fd[3 * k] * Fd[3 * k + 1]; }
+  const real E11 = 0.5 * (C11 - 1), E22 = 0.5 * (C22 - 1), E12 = 0.5 * C12;
+  const real cD = E / (1 - nu * nu);
+  const real S11 = cD * (E11 + nu * E22) + sig0, S22 = cD * (E22 + nu * E11) + sig0, S12 = cD * (1 - nu) * E12;
+  real eA1, eA2, sA1, sA2;
+  principal2(E11, E22, E12, &eA1, &eA2);
+  principal2(S11, S22, S12, &sA1, &sA2);
+  membrane_sec s = {E, nu, t, 1.0, 0};
+  for (int pass = 0; pass < 2; pass++)
+    for (int it = 0; it < 3; it++) {
+      const int type = types[it], nn = kernel_nnode(type), ng = kernel_ngauss(type);
+      real Xl[27], X[27], u[27], Eg[27], Sg[27], pr[18];
+      if (pass == 0) {
+        make_element(type, 0.4, 0.0, Q, Xl, X); /* distorted, flat, rotated */
+        if (type == ELEM_M3D9) { /* straight-sided Q9 with mid-side nodes off centre would be curved: place them on the chords */
+          static const int e[5][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
+          for (int k = 0; k < 4; k++)
+            for (int i = 0; i < 3; i++) { Xl[3 * (4 + k) + i] = 0.45 * Xl[3 * e[k][0] + i] + 0.55 * Xl[3 * e[k][1] + i]; }
+          for (int i = 0; i < 3; i++) Xl[24 + i] = 0.26 * (Xl[i] + Xl[3 + i] + Xl[6 + i] + Xl[9 + i]);
+          for (int a = 0; a < 9; a++) { matvec3(Q, Xl + 3 * a, X + 3 * a); X[3 * a] += 0.7; X[3 * a + 1] -= 1.3; X[3 * a + 2] += 2.1; }
+        }
+      } else {
+        const real I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        make_element(type, 0.0, 0.0, I, Xl, X); /* undistorted, aligned: G1 along x */
+      }
+      deform(nn, Fd, pass == 0 ? Q : (const real[9]){1, 0, 0, 0, 1, 0, 0, 0, 1}, Xl, 0.0, u);
+      EXPECT(membrane_stress_elem(type, X, u, &s, sig0, Eg, Sg, pr, NULL) == KERN_OK, "rc");
+      for (int g = 0; g < ng; g++) {
+        real l1, l2;
+        principal2(Eg[3 * g], Eg[3 * g + 1], Eg[3 * g + 2], &l1, &l2);
+        EXPECT(fabs(l1 - eA1) < 1e-12 && fabs(l2 - eA2) < 1e-12, "%s pass %d gp %d: principal strains %.15g %.15g, want %.15g %.15g", kernel_name(type), pass, g, l1, l2, eA1, eA2);
+        EXPECT(fabs(pr[2 * g] - sA1) < 1e-9 * fabs(sA1) && fabs(pr[2 * g + 1] - sA2) < 1e-9 * fabs(sA1), "%s pass %d gp %d: principal stresses %.10g %.10g, want %.10g %.10g", kernel_name(type), pass, g, pr[2 * g], pr[2 * g + 1], sA1, sA2);
+        if (pass == 1) {
+          EXPECT(fabs(Eg[3 * g] - E11) + fabs(Eg[3 * g + 1] - E22) + fabs(Eg[3 * g + 2] - E12) < 1e-13, "%s gp %d: strain components", kernel_name(type), g);
+          EXPECT(fabs(Sg[3 * g] - S11) + fabs(Sg[3 * g + 1] - S22) + fabs(Sg[3 * g + 2] - S12) < 1e-9 * fabs(S11), "%s gp %d: stress components", kernel_name(type), g);
+        }
+      }
+      /* area: shoelace on the corner nodes in the local plane (straight edges) */
+      const int nc = type == ELEM_M3D3 ? 3 : 4;
+      real A = 0;
+      for (int a = 0; a < nc; a++) { const int b = (a + 1) % nc; A += 0.5 * (Xl[3 * a] * Xl[3 * b + 1] - Xl[3 * b] * Xl[3 * a + 1]); }
+      EXPECT(fabs(membrane_area_elem(type, X) - A) < 1e-13, "%s: area %.15g, want %.15g", kernel_name(type), membrane_area_elem(type, X), A);
+      /* the force of a uniform state: sum_a r_a = 0 */
+      real r[27], sf[3] = {0, 0, 0};
+      membrane_force_elem(type, X, u, &s, sig0, r, NULL, NULL);
+      for (int a = 0; a < nn; a++) for (int i = 0; i < 3; i++) sf[i] += r[3 * a + i];
+      EXPECT(norm(3, sf) < 1e-12 * norm(3 * nn, r), "%s: net force", kernel_name(type));
+    }
+  return nfail ? 1 : 0;
+}

@@ -1,0 +1,175 @@
+/* t004_wrinkle: tension-field answers. Pure shear of a square: uniaxial tension E*E1 along 45
+ * degrees (S11 = S22 = S12 = sigma/2), zero minor stress; stretch diag(1+e, 1-e): uniaxial
+ * S11 = E*E11; biaxial compression: (almost) zero stress, state slack; biaxial tension: taut;
+ * continuity at the taut/wrinkled and wrinkled/slack borders; no NaN for equal principal
+ * strains; the point law tangent Dt = finite difference of S. */
+/* ---- test helpers (each kernel test carries its own copy: tests are single files) ---- */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../kernels/kernel.h"
+
+static int nfail = 0;
+#define EXPECT(cond, ...) do { if (!(cond)) { nfail++; printf("%s:%d: ", __FILE__, __LINE__); \
+  printf(__VA_ARGS__); printf("\n"); } } while (0)
+
+static unsigned long long rng_state = 88172645463325252ull;
+static __attribute__((unused)) real rnd(void) /* uniform in [-1, 1) */
+{
+  rng_state ^= rng_state << 13; rng_state ^= rng_state >> 7; rng_state ^= rng_state << 17;
+  return (real)(rng_state >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+static __attribute__((unused)) real norm(int n, const real *a)
+{ real s = 0; for (int i = 0; i < n; i++) s += a[i] * a[i]; return sqrt(s); }
+static __attribute__((unused)) real diffnorm(int n, const real *a, const real *b)
+{ real s = 0; for (int i = 0; i < n; i++) s += (a[i] - b[i]) * (a[i] - b[i]); return sqrt(s); }
+
+/* rotation matrix from an axis (normalized here) and an angle */
+static __attribute__((unused)) void rotation(real ax, real ay, real az, real ang, real Q[9])
+{
+  const real l = sqrt(ax * ax + ay * ay + az * az); ax /= l; ay /= l; az /= l;
+  const real c = cos(ang), s = sin(ang), C = 1 - c;
+  const real q[9] = {c + ax * ax * C, ax * ay * C - az * s, ax * az * C + ay * s,
+                     ay * ax * C + az * s, c + ay * ay * C, ay * az * C - ax * s,
+                     az * ax * C - ay * s, az * ay * C + ax * s, c + az * az * C};
+  memcpy(Q, q, sizeof q);
+}
+static __attribute__((unused)) void matvec3(const real Q[9], const real *v, real *w)
+{ for (int i = 0; i < 3; i++) w[i] = Q[3 * i] * v[0] + Q[3 * i + 1] * v[1] + Q[3 * i + 2] * v[2]; }
+
+/* parametric node positions of a membrane type (T3: unit triangle, Q4/Q9: [-1,1]^2) */
+static __attribute__((unused)) void node_params(int type, real *xi, real *eta)
+{
+  static const real t3[6] = {0, 0, 1, 0, 0, 1};
+  static const real q9[18] = {-1, -1, 1, -1, 1, 1, -1, 1, 0, -1, 1, 0, 0, 1, -1, 0, 0, 0};
+  const int nn = kernel_nnode(type);
+  for (int a = 0; a < nn; a++) {
+    xi[a] = type == ELEM_M3D3 ? t3[2 * a] : q9[2 * a];
+    eta[a] = type == ELEM_M3D3 ? t3[2 * a + 1] : q9[2 * a + 1];
+  }
+}
+/* A membrane in its local plane (size ~1), optionally distorted and curved (z bump), then
+ * rotated by Q and shifted: Xl[3n] the local (unrotated) coordinates, X[3n] the placed ones. */
+static __attribute__((unused)) void make_element(int type, real distort, real bump, const real Q[9], real *Xl, real *X)
+{
+  real xi[9], eta[9];
+  node_params(type, xi, eta);
+  const int nn = kernel_nnode(type);
+  const real sc = type == ELEM_M3D3 ? 1.0 : 0.5;
+  for (int a = 0; a < nn; a++) {
+    real x = sc * xi[a] + distort * (0.3 * xi[a] * eta[a] + 0.1 * rnd());
+    real y = sc * eta[a] + distort * (0.2 * xi[a] + 0.1 * rnd());
+    Xl[3 * a] = x; Xl[3 * a + 1] = y; Xl[3 * a + 2] = bump * (x * x - 0.5 * y * y + 0.3 * x * y);
+    matvec3(Q, Xl + 3 * a, X + 3 * a);
+    X[3 * a] += 0.7; X[3 * a + 1] -= 1.3; X[3 * a + 2] += 2.1;
+  }
+}
+/* u = Q (Fd - I) Xl + jitter * random */
+static __attribute__((unused)) void deform(int nn, const real Fd[9], const real Q[9], const real *Xl, real jitter, real *u)
+{
+  for (int a = 0; a < nn; a++) {
+    real d[3], w[3];
+    matvec3(Fd, Xl + 3 * a, d);
+    for (int i = 0; i < 3; i++) d[i] -= Xl[3 * a + i];
+    matvec3(Q, d, w);
+    for (int i = 0; i < 3; i++) u[3 * a + i] = w[i] + jitter * rnd();
+  }
+}
+
+int main(void)
+{
+  const int types[3] = {ELEM_M3D3, ELEM_M3D4, ELEM_M3D9};
+  const real Em = 1000.0, nu = 0.3;
+  membrane_sec s = {Em, nu, 0.01, 1.0, 1};
+  const real I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  for (int it = 0; it < 3; it++) {
+    const int type = types[it], nn = kernel_nnode(type), ng = kernel_ngauss(type);
+    real Xl[27], X[27], u[27], Eg[27], Sg[27], pr[18];
+    unsigned char ws[9];
+    make_element(type, 0.0, 0.0, I, Xl, X);
+    /* pure shear F = [[1, g/2], [g/2, 1]]: E = [[g^2/8, g/2], [g/2, g^2/8]] */
+    const real gam = 0.04;
+    const real Fps[9] = {1, gam / 2, 0, gam / 2, 1, 0, 0, 0, 1};
+    deform(nn, Fps, I, Xl, 0.0, u);
+    membrane_stress_elem(type, X, u, &s, 0, Eg, Sg, pr, ws);
+    const real sig = Em * (gam / 2 + gam * gam / 8);
+    for (int g = 0; g < ng; g++) {
+      EXPECT(ws[g] == WRINKLE_WRINKLED, "%s pure shear: state %d", kernel_name(type), ws[g]);
+      for (int k = 0; k < 3; k++)
+        EXPECT(fabs(Sg[3 * g + k] - sig / 2) < 1e-10 * sig, "%s pure shear: S[%d] = %.12g, want %.12g", kernel_name(type), k, Sg[3 * g + k], sig / 2);
+      EXPECT(fabs(pr[2 * g] - sig) < 1e-10 * sig && fabs(pr[2 * g + 1]) < 1e-10 * sig, "%s pure shear: principal %.12g %.3g", kernel_name(type), pr[2 * g], pr[2 * g + 1]);
+    }
+    /* without wrinkling the same state has a compressive minor stress */
+    s.wrinkle = 0;
+    membrane_stress_elem(type, X, u, &s, 0, NULL, NULL, pr, NULL);
+    EXPECT(pr[1] < -0.1 * sig, "%s: plain SVK pure shear minor stress %.3g should be compressive", kernel_name(type), pr[1]);
+    s.wrinkle = 1;
+    /* diag(1+e, 1-e) */
+    const real e = 0.02;
+    const real Fu[9] = {1 + e, 0, 0, 0, 1 - e, 0, 0, 0, 1};
+    deform(nn, Fu, I, Xl, 0.0, u);
+    membrane_stress_elem(type, X, u, &s, 0, Eg, Sg, pr, ws);
+    const real s1 = Em * (e + e * e / 2);
+    for (int g = 0; g < ng; g++) {
+      EXPECT(ws[g] == WRINKLE_WRINKLED, "%s uniaxial: state %d", kernel_name(type), ws[g]);
+      EXPECT(fabs(Sg[3 * g] - s1) < 1e-10 * s1 && fabs(Sg[3 * g + 1]) < 1e-10 * s1 && fabs(Sg[3 * g + 2]) < 1e-10 * s1,
+             "%s uniaxial: S = %.12g %.3g %.3g, want %.12g 0 0", kernel_name(type), Sg[3 * g], Sg[3 * g + 1], Sg[3 * g + 2], s1);
+    }
+    /* biaxial compression */
+    const real Fc[9] = {0.97, 0.01, 0, 0, 0.98, 0, 0, 0, 1};
+    deform(nn, Fc, I, Xl, 0.0, u);
+    membrane_stress_elem(type, X, u, &s, 0, Eg, Sg, pr, ws);
+    for (int g = 0; g < ng; g++) {
+      EXPECT(ws[g] == WRINKLE_SLACK, "%s compression: state %d", kernel_name(type), ws[g]);
+      EXPECT(fabs(Sg[3 * g]) + fabs(Sg[3 * g + 1]) + fabs(Sg[3 * g + 2]) < 1e-5 * Em * 0.03, "%s compression: stress not ~0", kernel_name(type));
+    }
+    /* biaxial tension: taut, full SVK */
+    const real Ft[9] = {1.02, 0, 0, 0, 1.01, 0, 0, 0, 1};
+    deform(nn, Ft, I, Xl, 0.0, u);
+    membrane_stress_elem(type, X, u, &s, 0, Eg, Sg, pr, ws);
+    for (int g = 0; g < ng; g++) EXPECT(ws[g] == WRINKLE_TAUT, "%s tension: state %d", kernel_name(type), ws[g]);
+  }
+  /* point law: borders, degenerate strains, tangent */
+  real S[3], D[9], Sa[3], Sb[3];
+  for (int k = 0; k < 2; k++) {
+    const real e1 = 0.01, d = 1e-9;
+    const real Ea[3] = {e1, -nu * e1 + d, 0}, Eb[3] = {e1, -nu * e1 - d, 0};
+    int sa = wrinkle_stress_point(Ea, Em, nu, 0, 1, Sa, NULL), sb = wrinkle_stress_point(Eb, Em, nu, 0, 1, Sb, NULL);
+    EXPECT(sa == WRINKLE_TAUT && sb == WRINKLE_WRINKLED, "border states %d %d", sa, sb);
+    EXPECT(fabs(Sa[0] - Sb[0]) + fabs(Sa[1] - Sb[1]) < 10 * Em * d, "taut/wrinkled border discontinuous");
+    EXPECT(fabs(Sb[0] - Em * e1) < 1e-5, "wrinkled at the border: %.12g, want %.12g", Sb[0], Em * e1);
+    const real Ec[3] = {d, -0.01, 0}, Ed[3] = {-d, -0.01, 0};
+    sa = wrinkle_stress_point(Ec, Em, nu, 0, 1, Sa, NULL); sb = wrinkle_stress_point(Ed, Em, nu, 0, 1, Sb, NULL);
+    EXPECT(sa == WRINKLE_WRINKLED && sb == WRINKLE_SLACK, "slack border states %d %d", sa, sb);
+    EXPECT(fabs(Sa[0]) + fabs(Sb[0]) + fabs(Sa[1]) + fabs(Sb[1]) < 1e-6 * Em * 0.01 * 2, "wrinkled/slack border discontinuous");
+  }
+  const real deg[5][3] = {{0, 0, 0}, {0.01, 0.01, 0}, {-0.01, -0.01, 0}, {1e-300, 1e-300, 0}, {-0.01, 0.0, 0}};
+  for (int k = 0; k < 5; k++)
+    for (int ps = 0; ps < 2; ps++) {
+      wrinkle_stress_point(deg[k], Em, nu, ps ? 3.0 : 0.0, 1, S, D);
+      int ok = 1;
+      for (int i = 0; i < 3; i++) ok &= isfinite(S[i]);
+      for (int i = 0; i < 9; i++) ok &= isfinite(D[i]);
+      EXPECT(ok, "non-finite stress for strain %g %g %g", deg[k][0], deg[k][1], deg[k][2]);
+    }
+  /* Dt = dS/dEv by central differences over random strains in every state */
+  int seen[3] = {0, 0, 0};
+  for (int trial = 0; trial < 300; trial++) {
+    real Ev[3] = {0.05 * rnd(), 0.05 * rnd(), 0.05 * rnd()}, Ep[3], Fd[9];
+    const real sg0 = trial % 3 == 0 ? 5.0 * rnd() : 0.0;
+    const int st = wrinkle_stress_point(Ev, Em, nu, sg0, 1, S, D);
+    const real h = 1e-8;
+    int same = 1;
+    for (int j = 0; j < 3; j++) {
+      memcpy(Ep, Ev, sizeof Ep); Ep[j] += h; same &= wrinkle_stress_point(Ep, Em, nu, sg0, 1, Sa, NULL) == st;
+      Ep[j] = Ev[j] - h;                    same &= wrinkle_stress_point(Ep, Em, nu, sg0, 1, Sb, NULL) == st;
+      for (int i = 0; i < 3; i++) Fd[3 * i + j] = (Sa[i] - Sb[i]) / (2 * h);
+    }
+    if (!same) continue; /* too close to a border for a central difference */
+    seen[st]++;
+    EXPECT(diffnorm(9, D, Fd) < 1e-6 * (norm(9, D) + 1e-3 * Em), "state %d: point tangent off by %.3e", st, diffnorm(9, D, Fd) / norm(9, D));
+  }
+  EXPECT(seen[0] > 10 && seen[1] > 10 && seen[2] > 10, "random strains missed a state: %d %d %d", seen[0], seen[1], seen[2]);
+  return nfail ? 1 : 0;
+}
