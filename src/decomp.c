@@ -1,0 +1,172 @@
+/* decomp.c: extract one rank's part of the global model.
+ *
+ * Local nodes: owned nodes in ascending global order, then ghosts (touched by a local
+ * element, owned elsewhere) in ascending global order. Blocks group the rank's elements
+ * by (type, section), in type order, elements in deck order inside a block. The gather
+ * list maps each local node to the element corners that touch it, ascending, so every
+ * node sum has one fixed order whatever the thread count. */
+#include "decomp.h"
+#include "error.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct { lidx node; int rank; } node_rank;
+
+static int cmp_node_rank(const void *a, const void *b)
+{
+  const node_rank *x = a, *y = b;
+  if (x->node != y->node) return (x->node > y->node) - (x->node < y->node);
+  return (x->rank > y->rank) - (x->rank < y->rank);
+}
+
+static void block_fill_section(const model *m, elem_block *b)
+{
+  const section *s = &m->secs[b->sec];
+  const material *mt = s->material >= 0 ? &m->mats[s->material] : NULL;
+  b->rho = mt ? mt->rho : 0.0;
+  b->damping = mt ? mt->damping : 0.0;
+  if (b->type <= ELEM_M3D9) {
+    b->ms = (membrane_sec){mt->E, mt->nu, s->value, mt->rho, mt->no_compression};
+  } else if (b->type == ELEM_T3D2) {
+    b->cs = (cable_sec){mt->E, s->value, mt->rho, mt->no_compression};
+  } else {
+    b->point_mass = s->value;
+  }
+}
+
+int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *owner, decomp **out)
+{
+  decomp *d = ps_calloc(1, sizeof *d);
+  MPI_Comm_rank(comm, &d->rank);
+  MPI_Comm_size(comm, &d->nranks);
+  const int me = d->rank;
+  d->nnode_global = m->nnode;
+
+  /* nodes: owned, then ghosts */
+  gidx *g2l = ps_malloc((size_t)m->nnode * sizeof *g2l);
+  for (gidx n = 0; n < m->nnode; n++) g2l[n] = -1;
+  lidx nown = 0;
+  for (gidx n = 0; n < m->nnode; n++)
+    if (owner[n] == me) g2l[n] = nown++;
+  lidx nloc = nown;
+  unsigned char *ghost = ps_calloc((size_t)m->nnode, 1);
+  for (gidx e = 0; e < m->nelem; e++) {
+    if (part[e] != me) continue;
+    d->nelem++;
+    for (gidx k = m->eptr[e]; k < m->eptr[e + 1]; k++)
+      if (owner[m->eind[k]] != me) ghost[m->eind[k]] = 1;
+  }
+  for (gidx n = 0; n < m->nnode; n++)
+    if (ghost[n]) g2l[n] = nloc++;
+  free(ghost);
+  d->nown = nown; d->nloc = nloc; d->g2l = g2l;
+  d->gnode = ps_malloc((size_t)nloc * sizeof *d->gnode);
+  d->X = ps_malloc((size_t)(3 * nloc) * sizeof *d->X);
+  for (gidx n = 0; n < m->nnode; n++)
+    if (g2l[n] >= 0) {
+      d->gnode[g2l[n]] = n;
+      memcpy(d->X + 3 * g2l[n], m->X + 3 * n, 3 * sizeof(real));
+    }
+
+  /* blocks: one per (type, section) present on this rank */
+  int nsec = m->nsec;
+  lidx *cnt = ps_calloc((size_t)(ELEM_NTYPES * nsec + 1), sizeof *cnt);
+  for (gidx e = 0; e < m->nelem; e++)
+    if (part[e] == me) cnt[m->etype[e] * nsec + m->esec[e]]++;
+  int *bidx = ps_malloc((size_t)(ELEM_NTYPES * nsec + 1) * sizeof *bidx);
+  for (int k = 0; k < ELEM_NTYPES * nsec; k++) bidx[k] = cnt[k] ? d->nblock++ : -1;
+  d->blocks = ps_calloc((size_t)d->nblock + 1, sizeof *d->blocks);
+  lidx slot = 0;
+  for (int k = 0; k < ELEM_NTYPES * nsec; k++) {
+    if (bidx[k] < 0) continue;
+    elem_block *b = &d->blocks[bidx[k]];
+    b->type = k / nsec; b->sec = k % nsec;
+    b->nnode = kernel_nnode(b->type); b->ndof = 3 * b->nnode; b->ngp = kernel_ngauss(b->type);
+    b->conn = ps_malloc((size_t)cnt[k] * b->nnode * sizeof *b->conn);
+    b->gelem = ps_malloc((size_t)cnt[k] * sizeof *b->gelem);
+    b->elem_id = ps_malloc((size_t)cnt[k] * sizeof *b->elem_id);
+    b->X = ps_malloc((size_t)cnt[k] * b->ndof * sizeof *b->X);
+    b->sigma0 = ps_calloc((size_t)cnt[k], sizeof *b->sigma0);
+    b->slot0 = slot;
+    slot += cnt[k] * b->nnode;
+    block_fill_section(m, b);
+  }
+  d->nslot = slot;
+  for (gidx e = 0; e < m->nelem; e++) {
+    if (part[e] != me) continue;
+    elem_block *b = &d->blocks[bidx[m->etype[e] * nsec + m->esec[e]]];
+    lidx i = b->nelem++;
+    b->gelem[i] = e;
+    b->elem_id[i] = m->elem_id[e];
+    b->sigma0[i] = m->sigma0 ? m->sigma0[e] : 0.0;
+    for (int a = 0; a < b->nnode; a++) {
+      gidx n = m->eind[m->eptr[e] + a];
+      b->conn[(size_t)i * b->nnode + a] = (lidx)g2l[n];
+      memcpy(b->X + (size_t)i * b->ndof + 3 * a, m->X + 3 * n, 3 * sizeof(real));
+    }
+  }
+  free(cnt); free(bidx);
+
+  /* gather list: node -> corner slots, ascending */
+  d->slot_ptr = ps_calloc((size_t)nloc + 1, sizeof *d->slot_ptr);
+  for (int bi = 0; bi < d->nblock; bi++) {
+    const elem_block *b = &d->blocks[bi];
+    for (lidx k = 0; k < b->nelem * b->nnode; k++) d->slot_ptr[b->conn[k] + 1]++;
+  }
+  for (lidx n = 0; n < nloc; n++) d->slot_ptr[n + 1] += d->slot_ptr[n];
+  d->slot = ps_malloc((size_t)(d->nslot + 1) * sizeof *d->slot);
+  lidx *fill = ps_malloc((size_t)(nloc + 1) * sizeof *fill);
+  memcpy(fill, d->slot_ptr, (size_t)nloc * sizeof *fill);
+  for (int bi = 0; bi < d->nblock; bi++) {   /* blocks and corners ascending: slots sorted */
+    const elem_block *b = &d->blocks[bi];
+    for (lidx k = 0; k < b->nelem * b->nnode; k++) d->slot[fill[b->conn[k]]++] = b->slot0 + k;
+  }
+  free(fill);
+
+  /* trace inputs: owners of ghosts; other ranks touching each owned node */
+  int *ghost_owner = ps_malloc((size_t)(nloc - nown + 1) * sizeof *ghost_owner);
+  for (lidx g = nown; g < nloc; g++) ghost_owner[g - nown] = owner[d->gnode[g]];
+  size_t npair = 0, cap = 1024;
+  node_rank *pairs = ps_malloc(cap * sizeof *pairs);
+  for (gidx e = 0; e < m->nelem; e++) {
+    if (part[e] == me) continue;
+    for (gidx k = m->eptr[e]; k < m->eptr[e + 1]; k++) {
+      gidx n = m->eind[k];
+      if (owner[n] != me) continue;
+      if (npair == cap) { cap *= 2; pairs = ps_realloc(pairs, cap * sizeof *pairs); }
+      pairs[npair++] = (node_rank){(lidx)g2l[n], part[e]};
+    }
+  }
+  qsort(pairs, npair, sizeof *pairs, cmp_node_rank);
+  lidx *optr = ps_calloc((size_t)nown + 1, sizeof *optr);
+  int *oranks = ps_malloc((npair + 1) * sizeof *oranks);
+  size_t no = 0;
+  for (size_t k = 0; k < npair; k++) {
+    if (k > 0 && pairs[k].node == pairs[k - 1].node && pairs[k].rank == pairs[k - 1].rank) continue;
+    oranks[no++] = pairs[k].rank;
+    optr[pairs[k].node + 1]++;
+  }
+  for (lidx n = 0; n < nown; n++) optr[n + 1] += optr[n];
+  free(pairs);
+  int rc = comm_trace_create(comm, nown, nloc, d->gnode, ghost_owner, optr, oranks, 6, &d->trace);
+  free(ghost_owner); free(optr); free(oranks);
+  if (rc) { decomp_destroy(&d); return rc; }
+  *out = d;
+  return PS_OK;
+}
+
+void decomp_destroy(decomp **dp)
+{
+  decomp *d = *dp;
+  if (!d) return;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    free(b->conn); free(b->gelem); free(b->elem_id); free(b->X); free(b->sigma0);
+    free(b->K); free(b->wstate); free(b->slack);
+  }
+  free(d->blocks); free(d->gnode); free(d->X); free(d->slot_ptr); free(d->slot); free(d->g2l);
+  comm_trace_destroy(&d->trace);
+  free(d);
+  *dp = NULL;
+}

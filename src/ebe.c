@@ -1,0 +1,344 @@
+/* ebe.c: element loops, element-by-element products and the node gather (see ebe.h).
+ *
+ * Threads split each block's elements statically; a block holds one element type and
+ * section, so equal element counts are equal work, and the threads of a rank stay
+ * balanced by cost even when the rank mixes membranes, cables and payloads. */
+#include "ebe.h"
+#include "error.h"
+#include "timing.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static double thread_cpu_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int ebe_create(decomp *d, ebe_ctx **out)
+{
+  ebe_ctx *e = ps_calloc(1, sizeof *e);
+  e->d = d;
+  e->corner = ps_calloc((size_t)(3 * d->nslot + 1), sizeof(real));
+  e->pe = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
+  e->ce = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
+  e->cv = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    if (b->type == ELEM_MASS) continue;  /* payloads: nodal mass only, no element matrix */
+    b->K = ps_calloc((size_t)b->nelem * b->ndof * b->ndof, sizeof(real));
+    if (b->type <= ELEM_M3D9 && b->ms.wrinkle) b->wstate = ps_calloc((size_t)b->nelem * b->ngp, 1);
+    if (b->type == ELEM_T3D2) b->slack = ps_calloc((size_t)b->nelem, sizeof(int));
+  }
+  e->nthreads = omp_get_max_threads();
+  e->thread_cpu = ps_calloc((size_t)e->nthreads, sizeof(double));
+  *out = e;
+  return PS_OK;
+}
+
+static void free_loads(ebe_ctx *e)
+{
+  for (int k = 0; k < e->nload; k++) free(e->loads[k].elems);
+  PS_FREE(e->loads);
+  e->nload = 0;
+  for (int bi = 0; bi < e->d->nblock; bi++) { PS_FREE(e->pe[bi]); PS_FREE(e->ce[bi]); PS_FREE(e->cv[bi]); }
+}
+
+void ebe_destroy(ebe_ctx **ep)
+{
+  ebe_ctx *e = *ep;
+  if (!e) return;
+  free_loads(e);
+  free(e->pe); free(e->ce); free(e->cv); free(e->corner); free(e->thread_cpu);
+  free(e);
+  *ep = NULL;
+}
+
+void ebe_set_step_loads(ebe_ctx *e, const model *m, int s)
+{
+  decomp *d = e->d;
+  free_loads(e);
+  const step *st = &m->steps[s];
+  unsigned char *mark = ps_calloc((size_t)m->nelem + 1, 1);
+  e->loads = ps_calloc((size_t)(st->ndload * d->nblock) + 1, sizeof *e->loads);
+  for (int k = 0; k < st->ndload; k++) {
+    const dload *dl = &st->dloads[k];
+    if (dl->kind == DLOAD_GRAV) continue;  /* gravity is a nodal load (hht.c) */
+    const set *es = &m->elsets[dl->elset];
+    for (gidx i = 0; i < es->n; i++) mark[es->idx[i]] = 1;
+    for (int bi = 0; bi < d->nblock; bi++) {
+      elem_block *b = &d->blocks[bi];
+      int ok = dl->kind == DLOAD_P ? b->type <= ELEM_M3D9 : b->type == ELEM_T3D2;
+      if (!ok) continue;
+      lidx n = 0;
+      for (lidx i = 0; i < b->nelem; i++) n += mark[b->gelem[i]];
+      if (n == 0) continue;
+      ebe_load *L = &e->loads[e->nload++];
+      *L = (ebe_load){dl->kind, dl->amp, dl->value, {dl->dir[0], dl->dir[1], dl->dir[2]}, bi, n, NULL};
+      L->elems = ps_malloc((size_t)n * sizeof *L->elems);
+      n = 0;
+      for (lidx i = 0; i < b->nelem; i++)
+        if (mark[b->gelem[i]]) L->elems[n++] = i;
+      if (dl->kind == DLOAD_P && !e->pe[bi]) e->pe[bi] = ps_calloc((size_t)b->nelem, sizeof(real));
+      if (dl->kind == DLOAD_DRAG && !e->ce[bi]) {
+        e->ce[bi] = ps_calloc((size_t)b->nelem, sizeof(real));
+        e->cv[bi] = ps_calloc((size_t)(3 * b->nelem), sizeof(real));
+      }
+    }
+    for (gidx i = 0; i < es->n; i++) mark[es->idx[i]] = 0;
+  }
+  free(mark);
+}
+
+void ebe_set_time(ebe_ctx *e, const model *m, real t, real ramp)
+{
+  decomp *d = e->d;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    if (e->pe[bi]) memset(e->pe[bi], 0, (size_t)d->blocks[bi].nelem * sizeof(real));
+    if (e->ce[bi]) {
+      memset(e->ce[bi], 0, (size_t)d->blocks[bi].nelem * sizeof(real));
+      memset(e->cv[bi], 0, (size_t)(3 * d->blocks[bi].nelem) * sizeof(real));
+    }
+  }
+  for (int k = 0; k < e->nload; k++) {
+    const ebe_load *L = &e->loads[k];
+    real val = L->value * (L->amp >= 0 ? model_amplitude(m, L->amp, t) : ramp);
+    for (lidx i = 0; i < L->n; i++) {
+      lidx el = L->elems[i];
+      if (L->kind == DLOAD_P) e->pe[L->block][el] += val;
+      else {
+        e->ce[L->block][el] += val;
+        for (int c = 0; c < 3; c++) e->cv[L->block][3 * el + c] += val * L->vair[c];
+      }
+    }
+  }
+}
+
+/* Gather corner slots into nodes: out[3n+c] = sum over the node's slots, ascending. */
+static void gather_for_nodes(const decomp *d, const real *corner, real *out)
+{
+#pragma omp parallel for schedule(static)
+  for (lidx n = 0; n < d->nloc; n++) {
+    real s0 = 0, s1 = 0, s2 = 0;
+    for (lidx k = d->slot_ptr[n]; k < d->slot_ptr[n + 1]; k++) {
+      const real *c = corner + 3 * (size_t)d->slot[k];
+      s0 += c[0]; s1 += c[1]; s2 += c[2];
+    }
+    out[3 * n] = s0; out[3 * n + 1] = s1; out[3 * n + 2] = s2;
+  }
+}
+
+static void elem_local(const elem_block *b, lidx i, const real *g, real *l)
+{
+  const lidx *cn = b->conn + (size_t)i * b->nnode;
+  for (int a = 0; a < b->nnode; a++) {
+    l[3 * a] = g[3 * cn[a]]; l[3 * a + 1] = g[3 * cn[a] + 1]; l[3 * a + 2] = g[3 * cn[a] + 2];
+  }
+}
+
+/* One membrane element: internal force and tangent, minus pressure and its stiffness. */
+static int membrane_elem(const elem_block *b, lidx i, const real *ue, real p, real wK,
+                         real *Fe, real *Ke)
+{
+  const real *Xe = b->X + (size_t)i * b->ndof;
+  unsigned char *ws = b->wstate ? b->wstate + (size_t)i * b->ngp : NULL;
+  int st = membrane_force_elem(b->type, Xe, ue, &b->ms, b->sigma0[i], Fe, Ke, ws);
+  int nd = b->ndof;
+  if (p != 0.0) {
+    real fp[KERN_MAX_DOF], Kl[KERN_MAX_DOF * KERN_MAX_DOF];
+    int sp = pressure_force_elem(b->type, Xe, ue, p, fp, Ke ? Kl : NULL);
+    if (sp > st) st = sp;
+    for (int k = 0; k < nd; k++) Fe[k] -= fp[k];
+    if (Ke) for (int k = 0; k < nd * nd; k++) Ke[k] += Kl[k];
+  }
+  for (int k = 0; k < nd; k++) Fe[k] *= wK;
+  if (Ke) for (int k = 0; k < nd * nd; k++) Ke[k] *= wK;
+  return st;
+}
+
+static int cable_elem(const elem_block *b, lidx i, const real *ue, const real *ve, real c,
+                      const real *cvair, real wK, real cvel, real *Fe, real *Ke)
+{
+  const real *Xe = b->X + (size_t)i * 6;
+  int st = cable_force_elem(Xe, ue, &b->cs, Fe, Ke, &b->slack[i]);
+  if (c != 0.0) {
+    real fd[6], Cd[36], vair[3] = {cvair[0] / c, cvair[1] / c, cvair[2] / c};
+    int sd = drag_force_elem(Xe, ve, c, vair, fd, Ke ? Cd : NULL);
+    if (sd > st) st = sd;
+    for (int k = 0; k < 6; k++) Fe[k] -= fd[k];
+    if (Ke) for (int k = 0; k < 36; k++) Ke[k] += cvel * Cd[k];
+  }
+  for (int k = 0; k < 6; k++) Fe[k] *= wK;
+  if (Ke) for (int k = 0; k < 36; k++) Ke[k] *= wK;
+  return st;
+}
+
+int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cvel,
+                        int want_K, real *F)
+{
+  decomp *d = e->d;
+  int worst = KERN_OK;
+  for (int t = 0; t < e->nthreads; t++) e->thread_cpu[t] = 0;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    real *corner = e->corner + 3 * (size_t)b->slot0;
+    if (b->type == ELEM_MASS) {  /* nodal mass only: no element force */
+      memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real));
+      continue;
+    }
+    phase_id ph = b->type == ELEM_T3D2 ? PH_MAT_CABLE : PH_MAT_MEMBRANE;
+    timing_start(ph);
+    const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
+    const int nd = b->ndof;
+#pragma omp parallel reduction(max : worst)
+    {
+      double c0 = thread_cpu_now();
+      real ue[KERN_MAX_DOF], ve[KERN_MAX_DOF], Fe[KERN_MAX_DOF];
+#pragma omp for schedule(static)
+      for (lidx i = 0; i < b->nelem; i++) {
+        real *Ke = want_K ? b->K + (size_t)i * nd * nd : NULL;
+        elem_local(b, i, u, ue);
+        int st;
+        if (b->type == ELEM_T3D2) {
+          real c = ce ? ce[i] : 0.0;
+          if (c != 0.0) elem_local(b, i, v, ve);
+          st = cable_elem(b, i, ue, ve, c, cv ? cv + 3 * i : NULL, wK, cvel, Fe, Ke);
+        } else {
+          st = membrane_elem(b, i, ue, pe ? pe[i] : 0.0, wK, Fe, Ke);
+        }
+        if (st > worst) worst = st;
+        memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
+      }
+      e->thread_cpu[omp_get_thread_num()] += thread_cpu_now() - c0;
+    }
+    timing_stop(ph);
+  }
+  timing_start(PH_MAT_GATHER);
+  gather_for_nodes(d, e->corner, F);
+  timing_stop(PH_MAT_GATHER);
+  timing_thread_cpu(e->nthreads, e->thread_cpu);
+  return worst;
+}
+
+void ebe_apply(ebe_ctx *e, const real *x, real *y)
+{
+  decomp *d = e->d;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    real *corner = e->corner + 3 * (size_t)b->slot0;
+    const int nd = b->ndof;
+    if (b->type == ELEM_MASS) { memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real)); continue; }
+#pragma omp parallel for schedule(static)
+    for (lidx i = 0; i < b->nelem; i++) {
+      real xe[KERN_MAX_DOF];
+      elem_local(b, i, x, xe);
+      const real *Ke = b->K + (size_t)i * nd * nd;
+      real *ye = corner + (size_t)i * nd;
+      for (int r = 0; r < nd; r++) {
+        const real *row = Ke + (size_t)r * nd;
+        real s = 0;
+        for (int c = 0; c < nd; c++) s += row[c] * xe[c];
+        ye[r] = s;
+      }
+    }
+  }
+  gather_for_nodes(d, e->corner, y);
+}
+
+void ebe_diag(ebe_ctx *e, real *diag)
+{
+  decomp *d = e->d;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    real *corner = e->corner + 3 * (size_t)b->slot0;
+    const int nd = b->ndof;
+    if (b->type == ELEM_MASS) { memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real)); continue; }
+#pragma omp parallel for schedule(static)
+    for (lidx i = 0; i < b->nelem; i++)
+      for (int r = 0; r < nd; r++) corner[(size_t)i * nd + r] = b->K[(size_t)i * nd * nd + (size_t)r * nd + r];
+  }
+  gather_for_nodes(d, e->corner, diag);
+}
+
+/* Corner pass: per element, fill corner slots with (value per node) from a callback-free
+ * switch; kind 0: lumped mass (m, d*m, 0); kind 1: gravity (m*g*dir) on masked elements. */
+static void mass_corners(ebe_ctx *e, const unsigned char *mask, real g, const real dir[3])
+{
+  decomp *d = e->d;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    real *corner = e->corner + 3 * (size_t)b->slot0;
+    real secval = b->type <= ELEM_M3D9 ? b->ms.t : b->type == ELEM_T3D2 ? b->cs.A : b->point_mass;
+#pragma omp parallel for schedule(static)
+    for (lidx i = 0; i < b->nelem; i++) {
+      real mn[KERN_MAX_NODES];
+      real *c = corner + (size_t)i * 3 * b->nnode;
+      if (mask && !mask[b->gelem[i]]) { memset(c, 0, (size_t)(3 * b->nnode) * sizeof(real)); continue; }
+      mass_lumped_elem(b->type, b->X + (size_t)i * b->ndof, b->rho, secval, mn);
+      for (int a = 0; a < b->nnode; a++) {
+        if (mask) {
+          c[3 * a] = mn[a] * g * dir[0]; c[3 * a + 1] = mn[a] * g * dir[1]; c[3 * a + 2] = mn[a] * g * dir[2];
+        } else {
+          c[3 * a] = mn[a]; c[3 * a + 1] = b->damping * mn[a]; c[3 * a + 2] = 0.0;
+        }
+      }
+    }
+  }
+}
+
+void ebe_lumped_mass(ebe_ctx *e, real *m, real *dm)
+{
+  decomp *d = e->d;
+  real *tmp = ps_malloc((size_t)(3 * d->nloc + 1) * sizeof(real));
+  mass_corners(e, NULL, 0.0, NULL);
+  gather_for_nodes(d, e->corner, tmp);
+  for (lidx n = 0; n < d->nloc; n++) { m[n] = tmp[3 * n]; dm[n] = tmp[3 * n + 1]; }
+  free(tmp);
+}
+
+void ebe_gravity(ebe_ctx *e, const set *s, gidx nelem_global, real g, const real dir[3], real *f)
+{
+  decomp *d = e->d;
+  unsigned char *mask = ps_calloc((size_t)nelem_global + 1, 1);
+  for (gidx i = 0; i < s->n; i++) mask[s->idx[i]] = 1;
+  real nrm = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+  real un[3] = {0, 0, 0};
+  if (nrm > 0) for (int c = 0; c < 3; c++) un[c] = dir[c] / nrm;
+  real *tmp = ps_malloc((size_t)(3 * d->nloc + 1) * sizeof(real));
+  mass_corners(e, mask, g, un);
+  gather_for_nodes(d, e->corner, tmp);
+  for (lidx k = 0; k < 3 * d->nloc; k++) f[k] += tmp[k];
+  free(tmp); free(mask);
+}
+
+void ebe_stress_for_elems(ebe_ctx *e, const real *u, unsigned char *ws, real *ps)
+{
+  decomp *d = e->d;
+  lidx base = 0;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    for (lidx i = 0; i < b->nelem; i++) {
+      lidx k = base + i;
+      ws[k] = 0; ps[2 * k] = ps[2 * k + 1] = 0;
+      if (b->type > ELEM_M3D9) {
+        if (b->type == ELEM_T3D2 && b->slack[i]) ws[k] = WRINKLE_SLACK;
+        continue;
+      }
+      real ue[KERN_MAX_DOF], pr[2 * KERN_MAX_GP];
+      unsigned char st[KERN_MAX_GP] = {0};
+      elem_local(b, i, u, ue);
+      membrane_stress_elem(b->type, b->X + (size_t)i * b->ndof, ue, &b->ms, b->sigma0[i], NULL, NULL, pr,
+                           b->ms.wrinkle ? st : NULL);
+      for (int g = 0; g < b->ngp; g++) {
+        if (st[g] > ws[k]) ws[k] = st[g];
+        ps[2 * k] += pr[2 * g] / b->ngp; ps[2 * k + 1] += pr[2 * g + 1] / b->ngp;
+      }
+    }
+    base += b->nelem;
+  }
+}

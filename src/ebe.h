@@ -1,0 +1,60 @@
+/* ebe.h: the element loops of one rank — element force and effective matrix
+ * generation, element-by-element matrix-vector products, and the race-free gather of
+ * element-corner results into nodes (LULESH's way: every element writes its own corner
+ * slots, a node loop sums them in a fixed order; no atomics; same bits for any thread
+ * count). Vectors here are element-mode: 3 values per local node (owned + ghost). */
+#ifndef PARASOL_EBE_H
+#define PARASOL_EBE_H
+
+#include "decomp.h"
+
+/* Distributed element loads (pressure, drag) of the current step, per block. */
+typedef struct {
+  int kind;               /* DLOAD_P or DLOAD_DRAG */
+  int amp;                /* amplitude index or -1 */
+  real value;             /* p or c */
+  real vair[3];           /* drag: air velocity */
+  int block;
+  lidx n;
+  lidx *elems;            /* elements of that block it applies to */
+} ebe_load;
+
+typedef struct {
+  decomp *d;
+  real *corner;           /* 3*nslot corner results */
+  int nload;
+  ebe_load *loads;
+  real **pe, **ce, **cv;  /* per block: pressure, drag coefficient, c*v_air per element (NULL: none) */
+  int nthreads;
+  double *thread_cpu;     /* per-thread CPU seconds in the element phase */
+} ebe_ctx;
+
+int ebe_create(decomp *d, ebe_ctx **e);
+void ebe_destroy(ebe_ctx **e);
+
+/* Replace the element loads by those of step s of model m (collective-free). */
+void ebe_set_step_loads(ebe_ctx *e, const model *m, int s);
+/* Evaluate the load magnitudes at step time t: value * amplitude(t) for loads with an
+ * amplitude, value * ramp for loads without (ramp = 1 in dynamics, t/T in statics). */
+void ebe_set_time(ebe_ctx *e, const model *m, real t, real ramp);
+
+/* Element pass at displacement u and velocity v (element mode):
+ *   F = wK * sum_e (R_e - Ppressure_e - Pdrag_e)        gathered into F (element mode)
+ *   K_e = wK * (K_int + K_load + cv * Cd)               stored per element (if want_K)
+ * Returns KERN_OK or the worst kernel reason met on this rank. */
+int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cv,
+                        int want_K, real *F);
+/* y = sum_e K_e x_e (element mode in, element mode out, ghosts are partial sums). */
+void ebe_apply(ebe_ctx *e, const real *x, real *y);
+/* diag = sum_e diag(K_e) (element mode, partial at ghosts). */
+void ebe_diag(ebe_ctx *e, real *diag);
+/* Lumped nodal mass m and damping mass dm (sum of d_e * m_e), one value per local node. */
+void ebe_lumped_mass(ebe_ctx *e, real *m, real *dm);
+/* Gravity forces of the elements in elset (global element indices listed in s), per
+ * local node (element mode, partial at ghosts): f += m_a * g * dir. */
+void ebe_gravity(ebe_ctx *e, const set *s, gidx nelem_global, real g, const real dir[3], real *f);
+/* Per element: worst Gauss-point wrinkle state and mean principal 2nd P-K stresses, in
+ * local element order over the blocks (for output). ws[nelem], ps[2*nelem]. */
+void ebe_stress_for_elems(ebe_ctx *e, const real *u, unsigned char *ws, real *ps);
+
+#endif

@@ -1,0 +1,544 @@
+/* hht.c: the time loop — HHT-alpha dynamic increments, static increments, Newton,
+ * cut-back, outputs.
+ *
+ * Dynamic (HHT-alpha, alpha in [-1/3, 0], beta = (1-alpha)^2/4, gamma = (1-2alpha)/2):
+ *   G(u1) = M a1 + (1+alpha) C v1 - alpha C v0 + (1+alpha) Q(u1, v1) - alpha Q0 = 0
+ *   Q(u, v) = R(u) - P(u, v, t)  (internal minus external; pressure follows the surface,
+ *   drag depends on v), Q0 = Q at the start of the increment,
+ *   a1 = (u1 - u0 - dt v0) / (beta dt^2) - (1/(2 beta) - 1) a0,
+ *   v1 = v0 + dt [(1 - gamma) a0 + gamma a1].
+ *   With da1/du1 = 1/(beta dt^2) and dv1/du1 = gamma/(beta dt) the Newton matrix is
+ *   K_eff = M/(beta dt^2) + (1+alpha) gamma/(beta dt) (C + C_drag) + (1+alpha) (K + K_load)
+ *   (the study's Eq. 8 prints the damping term over dt^2; consistent linearization gives dt).
+ *   Predictor: constant acceleration, u1 = u0 + dt v0 + dt^2/2 a0 (the study's Taylor step).
+ * Static: G(u) = R(u) - lambda P(u) with lambda = t/T for loads without an amplitude.
+ * M and C = d M are lumped (diagonal, per node); element matrices hold the rest, and
+ * the diagonal nodal part is added in the matrix-vector product. */
+#include "solver.h"
+#include "ebe.h"
+#include "error.h"
+#include "gmres.h"
+#include "history.h"
+#include "timing.h"
+#include "vtk.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+typedef struct {
+  MPI_Comm comm;
+  const model *m;
+  decomp *d;
+  ebe_ctx *e;
+  comm_trace *t;
+  const solver_opts_run *o;
+  int rank;
+  lidx n, nl;                  /* system dofs 3*nown, element-mode dofs 3*nloc */
+  real *M, *C;                 /* per system dof: lumped mass, damping mass */
+  real *u0, *v0, *a0, *u1, *v1, *a1;  /* element mode */
+  real *F, *xl, *yl;           /* element mode work */
+  real *G, *du, *Q0, *Pn, *Dg, *dinv, *gwork;  /* system mode */
+  unsigned char *fixed;        /* system dofs: Dirichlet */
+  real *fixval;
+  int ngrav; real **Gv; int *gamp;
+  gidx ncl; lidx *cl_dof; real *cl_val; int *cl_amp;
+  solver_opts so;
+  /* current increment's coefficients */
+  real alpha, beta, gamma, dt, ca, cv;
+  int dynamic;
+  /* output */
+  history hist;
+  int frame, nframe_cap; real *frame_times;
+  int *cell_type; lidx *cell_ptr, *cell_conn; gidx *cell_id;
+  unsigned char *ws; real *ps;
+  lidx ncell;
+  /* counters */
+  long long gmres_its_inc;
+  int newton_its_inc;
+  real last_res;
+} run_ctx;
+
+/* ---------- system-mode vector helpers (owned dofs, global reductions) ---------- */
+
+static real dot_local(const real *x, const real *y, lidx n)
+{
+  real s = 0;
+  for (lidx i = 0; i < n; i++) s += x[i] * y[i];
+  return s;
+}
+
+static real norm2(run_ctx *rc, const real *x)
+{
+  real s = dot_local(x, x, rc->n);
+  timing_start(PH_GMRES_REDUCE);
+  comm_allreduce_sum(rc->t, &s, 1);
+  timing_stop(PH_GMRES_REDUCE);
+  return sqrt(s);
+}
+
+/* ---------- GMRES operator: K_eff applied element by element ---------- */
+
+static void op_apply(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  lidx n = rc->n;
+  for (lidx i = 0; i < n; i++) rc->xl[i] = rc->fixed[i] ? 0.0 : x[i];
+  timing_start(PH_GMRES_HALO);
+  comm_localize(rc->t, rc->xl, 3);
+  timing_stop(PH_GMRES_HALO);
+  timing_start(PH_GMRES_MATVEC);
+  ebe_apply(rc->e, rc->xl, rc->yl);
+  timing_stop(PH_GMRES_MATVEC);
+  timing_start(PH_GMRES_HALO);
+  comm_globalize(rc->t, rc->yl, 3);
+  timing_stop(PH_GMRES_HALO);
+  for (lidx i = 0; i < n; i++) y[i] = rc->fixed[i] ? x[i] : rc->yl[i] + rc->Dg[i] * x[i];
+}
+
+static void op_precond(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  timing_start(PH_GMRES_PRECOND);
+  for (lidx i = 0; i < rc->n; i++) y[i] = rc->dinv[i] * x[i];
+  timing_stop(PH_GMRES_PRECOND);
+}
+
+static void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out)
+{
+  run_ctx *rc = ctx;
+  for (int k = 0; k < nd; k++) out[k] = dot_local(x[k], y[k], rc->n);
+  timing_start(PH_GMRES_REDUCE);
+  comm_allreduce_sum(rc->t, out, nd);
+  timing_stop(PH_GMRES_REDUCE);
+}
+
+/* ---------- loads ---------- */
+
+static void nodal_loads(run_ctx *rc, real t, real ramp, real *P)
+{
+  memset(P, 0, (size_t)rc->n * sizeof(real));
+  for (int k = 0; k < rc->ngrav; k++) {
+    real a = rc->gamp[k] >= 0 ? model_amplitude(rc->m, rc->gamp[k], t) : ramp;
+    for (lidx i = 0; i < rc->n; i++) P[i] += a * rc->Gv[k][i];
+  }
+  for (gidx k = 0; k < rc->ncl; k++) {
+    real a = rc->cl_amp[k] >= 0 ? model_amplitude(rc->m, rc->cl_amp[k], t) : ramp;
+    P[rc->cl_dof[k]] += a * rc->cl_val[k];
+  }
+}
+
+static void add_bcs(run_ctx *rc, const bc *b, gidx nb)
+{
+  for (gidx k = 0; k < nb; k++) {
+    lidx l = decomp_local(rc->d, b[k].node);
+    if (l < 0 || l >= rc->d->nown) continue;
+    rc->fixed[3 * l + b[k].dof] = 1;
+    rc->fixval[3 * l + b[k].dof] = b[k].value;
+  }
+}
+
+/* Set up everything that depends on step s: BCs, element loads, gravity, point loads. */
+static void step_setup(run_ctx *rc, int s)
+{
+  const model *m = rc->m;
+  const step *st = &m->steps[s];
+  memset(rc->fixed, 0, (size_t)rc->n);
+  memset(rc->fixval, 0, (size_t)rc->n * sizeof(real));
+  add_bcs(rc, m->bcs, m->nbc);
+  add_bcs(rc, st->bcs, st->nbc);
+  ebe_set_step_loads(rc->e, m, s);
+  for (int k = 0; k < rc->ngrav; k++) free(rc->Gv[k]);
+  free(rc->Gv); free(rc->gamp);
+  rc->ngrav = 0;
+  rc->Gv = ps_calloc((size_t)st->ndload + 1, sizeof(real *));
+  rc->gamp = ps_calloc((size_t)st->ndload + 1, sizeof(int));
+  for (int k = 0; k < st->ndload; k++) {
+    const dload *dl = &st->dloads[k];
+    if (dl->kind != DLOAD_GRAV) continue;
+    real *f = ps_calloc((size_t)rc->nl, sizeof(real));
+    ebe_gravity(rc->e, &m->elsets[dl->elset], m->nelem, dl->value, dl->dir, f);
+    comm_globalize(rc->t, f, 3);
+    rc->Gv[rc->ngrav] = f;
+    rc->gamp[rc->ngrav++] = dl->amp;
+  }
+  free(rc->cl_dof); free(rc->cl_val); free(rc->cl_amp);
+  rc->cl_dof = ps_malloc((size_t)(st->ncload + 1) * sizeof(lidx));
+  rc->cl_val = ps_malloc((size_t)(st->ncload + 1) * sizeof(real));
+  rc->cl_amp = ps_malloc((size_t)(st->ncload + 1) * sizeof(int));
+  rc->ncl = 0;
+  for (gidx k = 0; k < st->ncload; k++) {
+    lidx l = decomp_local(rc->d, st->cloads[k].node);
+    if (l < 0 || l >= rc->d->nown) continue;
+    rc->cl_dof[rc->ncl] = 3 * l + st->cloads[k].dof;
+    rc->cl_val[rc->ncl] = st->cloads[k].value;
+    rc->cl_amp[rc->ncl++] = st->cloads[k].amp;
+  }
+  rc->so = model_solver_opts(m, s);
+  if (rc->o->precond != PRECOND_DEFAULT) rc->so.precond = rc->o->precond;
+}
+
+/* ---------- one Newton solve for the increment t0 -> t0+dt ---------- */
+
+enum { INC_OK = 0, INC_NEWTON = 1, INC_ELEMENT = 2, INC_NONFINITE = 3 };
+static const char *inc_reason[] = {"converged", "Newton did not converge", "an element inverted",
+                                   "NaN or Inf in the residual"};
+
+/* kinematics of the iterate: a1, v1 from u1 (owned dofs) */
+static void kinematics(run_ctx *rc)
+{
+  if (!rc->dynamic) return;
+  const real b = rc->beta, g = rc->gamma, dt = rc->dt;
+  for (lidx i = 0; i < rc->n; i++) {
+    rc->a1[i] = (rc->u1[i] - rc->u0[i] - dt * rc->v0[i]) / (b * dt * dt) - (0.5 / b - 1.0) * rc->a0[i];
+    rc->v1[i] = rc->v0[i] + dt * ((1.0 - g) * rc->a0[i] + g * rc->a1[i]);
+  }
+}
+
+/* Residual G at the iterate (system mode), element matrices if want_K. Collective. */
+static int residual(run_ctx *rc, int want_K)
+{
+  const real w = 1.0 + rc->alpha;
+  timing_start(PH_GMRES_HALO);
+  comm_localize(rc->t, rc->u1, 3);
+  if (rc->dynamic) comm_localize(rc->t, rc->v1, 3);
+  timing_stop(PH_GMRES_HALO);
+  int st = ebe_force_for_elems(rc->e, rc->u1, rc->v1, w, rc->dynamic ? rc->cv : 0.0, want_K, rc->F);
+  timing_start(PH_MAT_GATHER);
+  comm_globalize(rc->t, rc->F, 3);
+  timing_stop(PH_MAT_GATHER);
+  timing_count(CNT_ELEM_EVALS, rc->d->nelem);
+  for (lidx i = 0; i < rc->n; i++) {
+    real g = rc->F[i] - w * rc->Pn[i];
+    if (rc->dynamic)
+      g += rc->M[i] * rc->a1[i] + w * rc->C[i] * rc->v1[i] - rc->alpha * (rc->C[i] * rc->v0[i] + rc->Q0[i]);
+    rc->G[i] = rc->fixed[i] ? 0.0 : g;
+  }
+  return comm_allreduce_int_max(rc->t, st);
+}
+
+static int newton(run_ctx *rc, real t1, real ramp)
+{
+  const lidx n = rc->n;
+  timing_start(PH_NEWMARK);
+  ebe_set_time(rc->e, rc->m, t1, ramp);
+  nodal_loads(rc, t1, ramp, rc->Pn);
+  /* predictor */
+  for (lidx i = 0; i < n; i++) {
+    if (rc->dynamic) rc->u1[i] = rc->u0[i] + rc->dt * rc->v0[i] + 0.5 * rc->dt * rc->dt * rc->a0[i];
+    else rc->u1[i] = rc->u0[i];
+    if (rc->fixed[i]) rc->u1[i] = rc->fixval[i];
+  }
+  kinematics(rc);
+  timing_stop(PH_NEWMARK);
+  real ref = 0, dun = 0, incn = 0;
+  const real tol = rc->so.newton_tol;
+  rc->newton_its_inc = 0;
+  rc->gmres_its_inc = 0;
+  for (int k = 0;; k++) {
+    timing_start(PH_MATRICES);
+    int st = residual(rc, 1);
+    timing_stop(PH_MATRICES);
+    timing_start(PH_CONVERGENCE);
+    if (st != KERN_OK) { timing_stop(PH_CONVERGENCE); return st == KERN_INVERTED ? INC_ELEMENT : INC_NONFINITE; }
+    real rn = norm2(rc, rc->G);
+    if (k == 0) {
+      real pn = norm2(rc, rc->Pn), fn = 0;
+      for (lidx i = 0; i < n; i++) rc->gwork[i] = rc->fixed[i] ? 0.0 : rc->F[i];
+      fn = norm2(rc, rc->gwork);
+      ref = fmax(rn, fmax(pn, fn));
+      if (ref == 0) ref = 1;
+    } else {
+      for (lidx i = 0; i < n; i++) rc->gwork[i] = rc->u1[i] - rc->u0[i];
+      incn = norm2(rc, rc->gwork);
+    }
+    timing_stop(PH_CONVERGENCE);
+    if (!isfinite(rn)) return INC_NONFINITE;
+    rc->last_res = rn / ref;
+    int conv = rn <= 1e-3 * tol * ref || rn <= 1e-300 ||
+               (k > 0 && rn <= tol * ref && dun <= tol * fmax(incn, 1e-300));
+    if (conv) return INC_OK;
+    if (k >= rc->so.max_iter) return INC_NEWTON;
+    /* Jacobi diagonal of K_eff */
+    timing_start(PH_GMRES);
+    for (lidx i = 0; i < n; i++) rc->Dg[i] = rc->dynamic ? rc->M[i] * rc->ca + (1.0 + rc->alpha) * rc->cv * rc->C[i] : 0.0;
+    ebe_diag(rc->e, rc->yl);
+    comm_globalize(rc->t, rc->yl, 3);
+    for (lidx i = 0; i < n; i++) {
+      real dg = rc->yl[i] + rc->Dg[i];
+      rc->dinv[i] = rc->fixed[i] || dg == 0.0 ? 1.0 : 1.0 / dg;
+      rc->gwork[i] = -rc->G[i];
+      rc->du[i] = 0.0;
+    }
+    gmres_op op = {n, op_apply, op_precond, op_dots, rc};
+    gmres_opts go = {rc->so.gmres_tol, 0.0, rc->so.restart, rc->so.max_gmres};
+    gmres_result gr;
+    static real *work = NULL;
+    static size_t work_n = 0;
+    size_t need = gmres_work_size(n, go.restart);
+    if (need > work_n) { free(work); work = ps_malloc(need * sizeof(real)); work_n = need; }
+    gmres_solve(&op, rc->gwork, rc->du, &go, work, &gr);
+    timing_stop(PH_GMRES);
+    rc->gmres_its_inc += gr.iterations;
+    timing_count(CNT_GMRES, gr.iterations);
+    timing_count(CNT_NEWTON, 1);
+    rc->newton_its_inc++;
+    timing_start(PH_NEWMARK);
+    for (lidx i = 0; i < n; i++) rc->u1[i] += rc->du[i];
+    kinematics(rc);
+    timing_stop(PH_NEWMARK);
+    timing_start(PH_CONVERGENCE);
+    dun = norm2(rc, rc->du);
+    timing_stop(PH_CONVERGENCE);
+  }
+}
+
+/* ---------- outputs ---------- */
+
+static int write_frame(run_ctx *rc, real time)
+{
+  decomp *d = rc->d;
+  ebe_stress_for_elems(rc->e, rc->u0, rc->ws, rc->ps);
+  vtk_piece p = {d->nloc, NULL, d->X, rc->u0, rc->v0, rc->ncell, rc->cell_type, rc->cell_ptr,
+                 rc->cell_conn, rc->cell_id, d->rank, rc->ws, rc->ps};
+  gidx *ids = ps_malloc((size_t)(d->nloc + 1) * sizeof *ids);
+  for (lidx i = 0; i < d->nloc; i++) ids[i] = rc->m->node_id[d->gnode[i]];
+  p.node_id = ids;
+  int err = vtk_write_piece(rc->o->outdir, rc->frame, &p);
+  free(ids);
+  if (rc->rank == 0 && !err) {
+    if (rc->frame >= rc->nframe_cap) {
+      rc->nframe_cap = 2 * rc->nframe_cap + 16;
+      rc->frame_times = ps_realloc(rc->frame_times, (size_t)rc->nframe_cap * sizeof(real));
+    }
+    rc->frame_times[rc->frame] = time;
+    err = vtk_write_pvtu(rc->o->outdir, rc->frame, d->nranks);
+    if (!err) err = vtk_write_pvd(rc->o->outdir, rc->frame + 1, rc->frame_times);
+  }
+  err = comm_allreduce_int_max(rc->t, err);
+  rc->frame++;
+  return err ? PS_EINPUT : PS_OK;
+}
+
+static void build_cells(run_ctx *rc)
+{
+  decomp *d = rc->d;
+  rc->ncell = d->nelem;
+  rc->cell_type = ps_malloc((size_t)(d->nelem + 1) * sizeof(int));
+  rc->cell_id = ps_malloc((size_t)(d->nelem + 1) * sizeof(gidx));
+  rc->cell_ptr = ps_malloc((size_t)(d->nelem + 1) * sizeof(lidx));
+  rc->cell_conn = ps_malloc((size_t)(d->nslot + 1) * sizeof(lidx));
+  rc->ws = ps_calloc((size_t)d->nelem + 1, 1);
+  rc->ps = ps_calloc((size_t)(2 * d->nelem + 1), sizeof(real));
+  lidx c = 0, k = 0;
+  rc->cell_ptr[0] = 0;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    const elem_block *b = &d->blocks[bi];
+    for (lidx i = 0; i < b->nelem; i++, c++) {
+      rc->cell_type[c] = b->type;
+      rc->cell_id[c] = b->elem_id[i];
+      for (int a = 0; a < b->nnode; a++) rc->cell_conn[k++] = b->conn[(size_t)i * b->nnode + a];
+      rc->cell_ptr[c + 1] = k;
+    }
+  }
+}
+
+static int mkdir_p(const char *path)
+{
+  char buf[1024];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *p = buf + 1; *p; p++)
+    if (*p == '/') { *p = 0; mkdir(buf, 0777); *p = '/'; }
+  if (mkdir(buf, 0777) != 0) {
+    struct stat sb;
+    if (stat(buf, &sb) != 0 || !S_ISDIR(sb.st_mode)) return -1;
+  }
+  return access(buf, W_OK) == 0 ? 0 : -1;
+}
+
+/* ---------- the run ---------- */
+
+static real *vec(lidx n) { return ps_calloc((size_t)n + 1, sizeof(real)); }
+
+static void initial_acceleration(run_ctx *rc, real t, real ramp)
+{
+  timing_start(PH_INIT_ACCEL);
+  ebe_set_time(rc->e, rc->m, t, ramp);
+  nodal_loads(rc, t, ramp, rc->Pn);
+  comm_localize(rc->t, rc->u0, 3);
+  comm_localize(rc->t, rc->v0, 3);
+  ebe_force_for_elems(rc->e, rc->u0, rc->v0, 1.0, 0.0, 0, rc->F);
+  comm_globalize(rc->t, rc->F, 3);
+  for (lidx i = 0; i < rc->n; i++) {
+    rc->Q0[i] = rc->F[i] - rc->Pn[i];
+    rc->a0[i] = (rc->fixed[i] || rc->M[i] <= 0) ? 0.0 : -(rc->Q0[i] + rc->C[i] * rc->v0[i]) / rc->M[i];
+  }
+  timing_stop(PH_INIT_ACCEL);
+}
+
+static void progress_line(run_ctx *rc, int s, long long inc, real t, real T, double t_start)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  double el = ts.tv_sec + 1e-9 * ts.tv_nsec - t_start;
+  double frac = T > 0 ? t / T : 1;
+  double eta = frac > 0 ? el * (1 - frac) / frac : 0;
+  fprintf(stderr, "\rstep %d inc %lld  t=%.5g/%.5g  newton %d  gmres %lld  res %.2e  ETA %.0fs   ",
+          s + 1, inc, t, T, rc->newton_its_inc, rc->gmres_its_inc, rc->last_res, eta);
+}
+
+int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *o, solver_summary *sum)
+{
+  run_ctx rcs = {0}, *rc = &rcs;
+  rc->comm = comm; rc->m = m; rc->d = d; rc->o = o; rc->t = d->trace; rc->rank = d->rank;
+  rc->n = 3 * d->nown; rc->nl = 3 * d->nloc;
+  memset(sum, 0, sizeof *sum);
+  sum->failed_step = -1;
+  ebe_create(d, &rc->e);
+  lidx nl = rc->nl, n = rc->n;
+  rc->u0 = vec(nl); rc->v0 = vec(nl); rc->a0 = vec(nl);
+  rc->u1 = vec(nl); rc->v1 = vec(nl); rc->a1 = vec(nl);
+  rc->F = vec(nl); rc->xl = vec(nl); rc->yl = vec(nl);
+  rc->G = vec(n); rc->du = vec(n); rc->Q0 = vec(n); rc->Pn = vec(n); rc->Dg = vec(n);
+  rc->dinv = vec(n); rc->gwork = vec(n); rc->fixval = vec(n);
+  rc->fixed = ps_calloc((size_t)n + 1, 1);
+  rc->M = vec(nl); rc->C = vec(nl);
+
+  /* lumped mass and damping, per dof (system mode) */
+  timing_start(PH_SETUP);
+  {
+    real *mn = vec(d->nloc), *dm = vec(d->nloc);
+    ebe_lumped_mass(rc->e, mn, dm);
+    for (lidx i = 0; i < d->nloc; i++)
+      for (int c = 0; c < 3; c++) { rc->M[3 * i + c] = mn[i]; rc->C[3 * i + c] = dm[i]; }
+    free(mn); free(dm);
+    comm_globalize(rc->t, rc->M, 3);
+    comm_globalize(rc->t, rc->C, 3);
+  }
+  /* initial velocities: set on every local copy */
+  for (gidx k = 0; k < m->niv; k++) {
+    lidx l = decomp_local(d, m->init_vel[k].node);
+    if (l >= 0) rc->v0[3 * l + m->init_vel[k].dof] = m->init_vel[k].value;
+  }
+  build_cells(rc);
+  timing_stop(PH_SETUP);
+
+  int err = 0;
+  int want_out = 0;
+  for (int s = 0; s < m->nstep; s++) want_out |= (m->steps[s].output_freq ? m->steps[s].output_freq : m->output_freq) > 0;
+  for (int s = 0; s < m->nstep; s++) want_out |= m->steps[s].nprint + m->nprint > 0;
+  if (want_out) {
+    int bad = 0;
+    if (rc->rank == 0) bad = mkdir_p(o->outdir) != 0;
+    MPI_Bcast(&bad, 1, MPI_INT, 0, comm);
+    if (bad) { err = ps_error(PS_EINPUT, "cannot write to output directory '%s'", o->outdir); goto done; }
+  }
+
+  struct timespec ts0;
+  clock_gettime(CLOCK_MONOTONIC, &ts0);
+  double wall0 = ts0.tv_sec + 1e-9 * ts0.tv_nsec;
+  real time_total = 0;
+  for (int s = 0; s < m->nstep && !err; s++) {
+    const step *st = &m->steps[s];
+    step_setup(rc, s);
+    rc->dynamic = st->kind == STEP_DYNAMIC;
+    rc->alpha = rc->dynamic ? st->alpha : 0.0;
+    rc->beta = 0.25 * (1 - rc->alpha) * (1 - rc->alpha);
+    rc->gamma = 0.5 * (1 - 2 * rc->alpha);
+    int ofreq = st->output_freq ? st->output_freq : m->output_freq;
+    /* history: model-level and step-level requests */
+    int np = st->nprint + m->nprint;
+    node_print *pr = ps_malloc((size_t)(np + 1) * sizeof *pr);
+    memcpy(pr, m->prints, (size_t)m->nprint * sizeof *pr);
+    memcpy(pr + m->nprint, st->prints, (size_t)st->nprint * sizeof *pr);
+    timing_start(PH_IO);
+    err = history_open(comm, m, d, pr, np, o->outdir, s > 0, &rc->hist);
+    free(pr);
+    if (!err && ofreq > 0 && rc->frame == 0) err = write_frame(rc, time_total);
+    timing_stop(PH_IO);
+    if (err) break;
+    /* the new step's loads apply from its start: Q0 and a0 from them */
+    if (rc->dynamic) initial_acceleration(rc, 0.0, 1.0);
+
+    real t = 0, T = st->total, dt = st->dt, dt_max = st->dt;
+    long long inc = 0;
+    int easy = 0;
+    while (t < T * (1 - 1e-12) && !err) {
+      real h = fmin(dt, T - t);
+      int cut = 0, r;
+      for (;;) {
+        rc->dt = h;
+        rc->ca = 1.0 / (rc->beta * h * h);
+        rc->cv = rc->gamma / (rc->beta * h);
+        real ramp = rc->dynamic ? 1.0 : (t + h) / T;
+        r = newton(rc, t + h, ramp);
+        timing_start(PH_CONVERGENCE);
+        r = comm_allreduce_int_max(rc->t, r);
+        timing_stop(PH_CONVERGENCE);
+        if (r == INC_OK) break;
+        if (cut >= o->max_cutbacks) break;
+        cut++;
+        sum->cutbacks++;
+        timing_count(CNT_CUTBACKS, 1);
+        h *= 0.5;
+        easy = 0;
+      }
+      if (r != INC_OK) {
+        sum->failed_step = s;
+        snprintf(sum->reason, sizeof sum->reason,
+                 "step %d at t=%.6g: %s after %d cut-backs (increment %.3g)", s + 1, time_total + t,
+                 inc_reason[r], cut, h);
+        err = ps_error(PS_ENUMERIC, "%s", sum->reason);
+        break;
+      }
+      /* accept */
+      timing_start(PH_NEWMARK);
+      const real w = 1.0 + rc->alpha;
+      for (lidx i = 0; i < n; i++) rc->Q0[i] = rc->F[i] / w - rc->Pn[i];
+      memcpy(rc->u0, rc->u1, (size_t)nl * sizeof(real));
+      if (rc->dynamic) {
+        memcpy(rc->v0, rc->v1, (size_t)nl * sizeof(real));
+        memcpy(rc->a0, rc->a1, (size_t)nl * sizeof(real));
+      }
+      timing_stop(PH_NEWMARK);
+      t += h; inc++;
+      sum->increments++;
+      sum->newton += rc->newton_its_inc;
+      sum->gmres += rc->gmres_its_inc;
+      sum->final_residual = rc->last_res;
+      timing_count(CNT_STEPS, 1);
+      /* grow back after easy increments */
+      if (cut == 0 && rc->newton_its_inc <= (rc->so.max_iter + 3) / 4) easy++; else easy = 0;
+      if (cut > 0) dt = h;
+      else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
+      timing_start(PH_IO);
+      int last = t >= T * (1 - 1e-12);
+      err = history_write(comm, m, &rc->hist, (int)inc, time_total + t, rc->u0, last && 0);
+      if (!err && ofreq > 0 && (inc % ofreq == 0)) {
+        comm_localize(rc->t, rc->v0, 3);
+        err = write_frame(rc, time_total + t);
+      }
+      timing_stop(PH_IO);
+      if (o->progress && rc->rank == 0) progress_line(rc, s, inc, t, T, wall0);
+    }
+    history_close(&rc->hist);
+    time_total += T;
+  }
+  if (o->progress && rc->rank == 0) fprintf(stderr, "\n");
+
+done:
+  sum->elem_evals = timing_counter(CNT_ELEM_EVALS);
+  for (int k = 0; k < rc->ngrav; k++) free(rc->Gv[k]);
+  free(rc->Gv); free(rc->gamp); free(rc->cl_dof); free(rc->cl_val); free(rc->cl_amp);
+  free(rc->u0); free(rc->v0); free(rc->a0); free(rc->u1); free(rc->v1); free(rc->a1);
+  free(rc->F); free(rc->xl); free(rc->yl); free(rc->G); free(rc->du); free(rc->Q0); free(rc->Pn);
+  free(rc->Dg); free(rc->dinv); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
+  free(rc->cell_type); free(rc->cell_id); free(rc->cell_ptr); free(rc->cell_conn); free(rc->ws); free(rc->ps);
+  free(rc->frame_times);
+  ebe_destroy(&rc->e);
+  return err;
+}

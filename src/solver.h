@@ -1,0 +1,34 @@
+/* solver.h: one parasol run on one rank's part — steps, HHT-alpha / static Newton
+ * increments, element-by-element GMRES, outputs. */
+#ifndef PARASOL_SOLVER_H
+#define PARASOL_SOLVER_H
+
+#include <mpi.h>
+#include "model.h"
+#include "decomp.h"
+
+typedef struct {
+  const char *outdir;       /* --out (default "out") */
+  int quiet;                /* --quiet: no header, no progress, no table */
+  int progress;             /* per-step progress line (rank 0, a terminal) */
+  int precond;              /* --precond: PRECOND_* or PRECOND_DEFAULT (deck decides) */
+  int checkpoint_every;     /* --checkpoint-every N (0: none) */
+  const char *restart;      /* --restart FILE */
+  int max_cutbacks;         /* halvings of one increment before giving up (10) */
+} solver_opts_run;
+
+typedef struct {
+  long long increments, newton, gmres, cutbacks;
+  double final_residual;    /* relative residual of the last converged increment */
+  double elem_evals;        /* element evaluations (for the figure of merit) */
+  int failed_step;          /* deck step index of a numerical failure, -1 none */
+  char reason[256];
+} solver_summary;
+
+/* Run every step of m on this rank's part d (collective). Returns PS_OK, PS_EINPUT (an
+ * output could not be written) or PS_ENUMERIC (a step failed after all cut-backs; the
+ * last converged state has been written). */
+int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *o,
+               solver_summary *sum);
+
+#endif
