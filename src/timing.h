@@ -56,6 +56,8 @@ void timing_count(count_id c, double n);
 double timing_counter(count_id c);
 double timing_cpu(phase_id p);               /* this rank's CPU seconds so far */
 double timing_wall(phase_id p);
+double timing_wait_cpu(void);                /* this rank's CPU seconds inside MPI waits so far
+                                                (carved out of every phase on the stack) */
 
 /* Per-thread CPU seconds in the element phase, recorded by the element loops. */
 void timing_thread_cpu(int nthreads, const double *cpu);
@@ -71,7 +73,11 @@ typedef struct {
   double predicted_share;
 } timing_info;
 
-/* Collective over MPI_COMM_WORLD: reduce min/avg/max over ranks; rank 0 prints the table
+/* Total: the driver times every top-level section (Table 2 rows) and PH_TOTAL from start
+ * to end independently, so the rows adding up to Total is a check, printed in the report.
+ * If PH_TOTAL was never started, Total is the time since timing_reset. Phases still
+ * running at report time count up to now.
+ * Collective over MPI_COMM_WORLD: reduce min/avg/max over ranks; rank 0 prints the table
  * to out (NULL: don't print) and writes JSON to json_path (NULL: don't). Returns 0 or an
  * error (unwritable JSON file). */
 int timing_report(const timing_info *info, FILE *out, const char *json_path);

@@ -1,0 +1,521 @@
+/* timing.c: per-phase wall and CPU time, call counts, counters and the end-of-run report.
+ *
+ * What is measured. Each phase accumulates wall time (CLOCK_MONOTONIC) and process CPU time
+ * (CLOCK_PROCESS_CPUTIME_ID: every thread of the rank, so a phase running 4 busy threads
+ * for 1 s of wall shows 4 CPU s) and counts its calls. A phase started again while it is
+ * already running (recursion, or a caller and a callee both timing it) is timed once, by
+ * its outermost start.
+ *
+ * Waits. comm.c and the reduction wrappers bracket every MPI wait with timing_wait_begin/
+ * end. The CPU burnt inside (Open MPI spins; oversubscribed ranks burn a core each) adds to
+ * one running total W, and a phase charges itself (CPU at stop - CPU at start) - (W at stop
+ * - W at start). So the carving applies to every phase on the stack at once, at two clock
+ * reads per wait. Wall time is not carved: waiting is part of elapsed time.
+ *
+ * Total. The driver times PH_TOTAL itself, from start to end, independently of the rows;
+ * the rows summing to Total is then a check the report prints (sum of Table 2 rows as % of
+ * Total). Without a PH_TOTAL start, Total is the time since timing_reset.
+ *
+ * Report. timing_report is collective: MPI_Reduce of min/max/sum per phase and counter,
+ * MPI_Gather of a few per-rank numbers (element-phase CPU, thread imbalance, predicted
+ * share). Counters that every rank counts alike (steps, Newton, GMRES iterations,
+ * cut-backs, AMG set-ups) are reported as their max over ranks; messages, bytes and element
+ * evaluations are per-rank work and are summed.
+ *
+ * Call from the master thread only (MPI_THREAD_FUNNELED); calls from other threads are
+ * ignored.
+ */
+#include "timing.h"
+
+#include <errno.h>
+#include <math.h>
+#include <mpi.h>
+#include <omp.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include "error.h"
+
+#define TIMING_STACK 64
+#define TIMING_MAX_THREADS 1024
+
+typedef struct {
+  double wall, cpu;        /* accumulated, outermost calls only */
+  long long calls;
+  int depth;               /* > 0 while running */
+  double wall0, cpu0, wait0;
+} phase_rec;
+
+static phase_rec ph[PH_COUNT];
+static phase_id stack[TIMING_STACK];
+static int sp, overflow;              /* overflow: starts not pushed (stack full) */
+static double counters[CNT_COUNT];
+static double wait_cpu, wait_cpu0;
+static int wait_depth;
+static double reset_wall, reset_cpu, reset_wait;
+static int initialized, warned;
+static double thr_cpu[TIMING_MAX_THREADS];
+static int thr_n;
+
+static const char *const names[PH_COUNT] = {
+  [PH_SETUP] = "FE model setup",
+  [PH_COMM_SETUP] = "Communication setup",
+  [PH_NEWMARK] = "Newmark operation",
+  [PH_MATRICES] = "Matrices generation and assemblage",
+  [PH_GMRES] = "GMRES solver",
+  [PH_CONVERGENCE] = "Convergence check",
+  [PH_IO] = "Input/output",
+  [PH_INIT_ACCEL] = "Initial acceleration calculation",
+  [PH_TOTAL] = "Total",
+  [PH_MAT_MEMBRANE] = "membrane kernels",
+  [PH_MAT_CABLE] = "cable kernels",
+  [PH_MAT_PAYLOAD] = "payload and mass terms",
+  [PH_MAT_LOADS] = "loads (pressure, drag, gravity)",
+  [PH_MAT_GATHER] = "node gather and globalize",
+  [PH_MAT_ASSEMBLE] = "CSR assembly for AMG",
+  [PH_GMRES_MATVEC] = "element-by-element products",
+  [PH_GMRES_HALO] = "halo exchange",
+  [PH_GMRES_REDUCE] = "Allreduce of dots and norms",
+  [PH_GMRES_ORTHO] = "Gram-Schmidt and vector updates",
+  [PH_GMRES_PRECOND] = "preconditioner apply",
+  [PH_GMRES_AMG_SETUP] = "AMG set-up",
+};
+
+static const char *const type_names[5] = { "M3D3", "M3D4", "M3D9", "T3D2", "MASS" };
+
+const char *timing_phase_name(phase_id p)
+{
+  return p >= 0 && p < PH_COUNT ? names[p] : "unknown phase";
+}
+
+phase_id timing_phase_parent(phase_id p)
+{
+  if (p >= PH_MAT_MEMBRANE && p <= PH_MAT_ASSEMBLE) return PH_MATRICES;
+  if (p >= PH_GMRES_MATVEC && p <= PH_GMRES_AMG_SETUP) return PH_GMRES;
+  return PH_COUNT;
+}
+
+static double now_wall(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double now_cpu(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+/* W now, including a wait in progress */
+static double wait_now(double cpu) { return wait_cpu + (wait_depth ? cpu - wait_cpu0 : 0.0); }
+
+static int off_master(void) { return omp_in_parallel() && omp_get_thread_num() != 0; }
+
+void timing_reset(void)
+{
+  memset(ph, 0, sizeof ph);
+  memset(counters, 0, sizeof counters);
+  memset(thr_cpu, 0, sizeof thr_cpu);
+  sp = overflow = thr_n = wait_depth = warned = 0;
+  wait_cpu = wait_cpu0 = 0;
+  reset_wall = now_wall();
+  reset_cpu = now_cpu();
+  reset_wait = 0;
+  initialized = 1;
+}
+
+static void ensure_init(void)
+{
+  if (!initialized) timing_reset();
+}
+
+static int valid(phase_id p) { return p >= 0 && p < PH_COUNT; }
+
+void timing_start(phase_id p)
+{
+  if (!valid(p) || off_master()) return;
+  ensure_init();
+  phase_rec *r = &ph[p];
+  if (r->depth++ == 0) {
+    r->cpu0 = now_cpu();
+    r->wall0 = now_wall();
+    r->wait0 = wait_now(r->cpu0);
+  }
+  if (sp < TIMING_STACK) stack[sp++] = p;
+  else overflow++;
+}
+
+static void record_stop(phase_id p)
+{
+  phase_rec *r = &ph[p];
+  if (r->depth <= 0) return;
+  if (--r->depth == 0) {
+    double cpu = now_cpu(), wall = now_wall();
+    r->cpu += (cpu - r->cpu0) - (wait_now(cpu) - r->wait0);
+    r->wall += wall - r->wall0;
+    r->calls++;
+  }
+}
+
+void timing_stop(phase_id p)
+{
+  if (!valid(p) || off_master()) return;
+  ensure_init();
+  if (overflow > 0) { overflow--; record_stop(p); return; }
+  int k = sp - 1;
+  while (k >= 0 && stack[k] != p) k--;
+  if (k < 0) {
+    if (!warned++) fprintf(stderr, "parasol: timing: stop of '%s', which is not running (ignored)\n", names[p]);
+    return;
+  }
+  if (k != sp - 1 && !warned++)
+    fprintf(stderr, "parasol: timing: stop of '%s' while '%s' is innermost (closing both)\n",
+            names[p], names[stack[sp - 1]]);
+  while (sp > k) record_stop(stack[--sp]);
+}
+
+void timing_wait_begin(void)
+{
+  if (off_master()) return;
+  if (wait_depth++ == 0) wait_cpu0 = now_cpu();
+}
+
+void timing_wait_end(void)
+{
+  if (off_master() || wait_depth <= 0) return;
+  if (--wait_depth == 0) wait_cpu += now_cpu() - wait_cpu0;
+}
+
+void timing_count(count_id c, double n)
+{
+  if (c >= 0 && c < CNT_COUNT && !off_master()) counters[c] += n;
+}
+
+double timing_counter(count_id c) { return c >= 0 && c < CNT_COUNT ? counters[c] : 0.0; }
+
+/* accumulated time of p plus the part of a call still running; Total falls back to the
+ * time since reset when it was never started */
+static void snapshot(phase_id p, double *cpu, double *wall, long long *calls)
+{
+  ensure_init();
+  const phase_rec *r = &ph[p];
+  double c = now_cpu(), w = now_wall();
+  *cpu = r->cpu;
+  *wall = r->wall;
+  *calls = r->calls;
+  if (r->depth > 0) {
+    *cpu += (c - r->cpu0) - (wait_now(c) - r->wait0);
+    *wall += w - r->wall0;
+    if (*calls == 0) *calls = 1;
+  } else if (p == PH_TOTAL && r->calls == 0) {
+    *cpu = (c - reset_cpu) - (wait_now(c) - reset_wait);
+    *wall = w - reset_wall;
+    *calls = 1;
+  }
+}
+
+double timing_cpu(phase_id p)
+{
+  if (!valid(p)) return 0;
+  double c, w;
+  long long n;
+  snapshot(p, &c, &w, &n);
+  return c;
+}
+
+double timing_wall(phase_id p)
+{
+  if (!valid(p)) return 0;
+  double c, w;
+  long long n;
+  snapshot(p, &c, &w, &n);
+  return w;
+}
+
+double timing_wait_cpu(void) { return wait_now(now_cpu()); }
+
+void timing_thread_cpu(int nthreads, const double *cpu)
+{
+  if (off_master() || !cpu || nthreads <= 0) return;
+  if (nthreads > TIMING_MAX_THREADS) nthreads = TIMING_MAX_THREADS;
+  for (int t = 0; t < nthreads; t++) thr_cpu[t] += cpu[t];
+  if (nthreads > thr_n) thr_n = nthreads;
+}
+
+/* ---------------------------------------------------------------- report */
+
+/* per-rank numbers reduced over ranks */
+enum { V_CPU = 0, V_WALL = PH_COUNT, V_CALLS = 2 * PH_COUNT, V_WAIT = 3 * PH_COUNT, V_N };
+/* per-rank numbers gathered on rank 0 */
+enum { G_MAT, G_GMRES, G_TOTAL, G_WAIT, G_THR_IMB, G_PRED, G_N };
+
+static const char *const count_json[CNT_COUNT] = {
+  "steps", "newton_iterations", "gmres_iterations", "messages", "bytes", "cutbacks",
+  "amg_setups", "elem_evals"
+};
+static const char *const count_text[CNT_COUNT] = {
+  "steps", "Newton iterations", "GMRES iterations", "messages", "bytes", "cut-backs",
+  "AMG set-ups", "element evaluations"
+};
+static int count_summed(int c) { return c == CNT_MESSAGES || c == CNT_BYTES || c == CNT_ELEM_EVALS; }
+
+typedef struct {
+  int size;
+  double vmin[V_N], vmax[V_N], vsum[V_N];
+  double cnt[CNT_COUNT];
+  double *g;               /* size x G_N, rank 0 only */
+} reduced;
+
+/* the report order: each Table 2 row followed by its nested phases, Total last */
+static int tree_order(phase_id *order)
+{
+  int k = 0;
+  for (int top = 0; top < PH_TOTAL; top++) {
+    order[k++] = (phase_id)top;
+    for (int p = PH_TOTAL + 1; p < PH_COUNT; p++)
+      if (timing_phase_parent((phase_id)p) == (phase_id)top) order[k++] = (phase_id)p;
+  }
+  order[k++] = PH_TOTAL;
+  return k;
+}
+
+static double thread_imbalance(void)
+{
+  if (thr_n <= 0) return -1;
+  double mx = 0, sum = 0;
+  for (int t = 0; t < thr_n; t++) { sum += thr_cpu[t]; if (thr_cpu[t] > mx) mx = thr_cpu[t]; }
+  return sum > 0 ? mx / (sum / thr_n) : -1;
+}
+
+static void print_table(FILE *out, const timing_info *info, const reduced *R)
+{
+  const int P = R->size;
+  const double tot_cpu = R->vsum[V_CPU + PH_TOTAL] / P, tot_wall = R->vsum[V_WALL + PH_TOTAL] / P;
+  int threads = info && info->threads > 0 ? info->threads : 1;
+  fprintf(out, "\nTiming: %d rank%s x %d thread%s. CPU = process CPU seconds summed over all "
+          "threads of a rank, MPI waits carved out; wall = elapsed seconds.\n"
+          "min/avg/max over ranks; imbal = CPU max/avg; %%Total = CPU avg / Total CPU avg.\n",
+          P, P == 1 ? "" : "s", threads, threads == 1 ? "" : "s");
+  fprintf(out, "%-38s %9s %10s %10s %10s %6s %6s %10s %10s %10s\n", "phase", "calls", "CPU min",
+          "CPU avg", "CPU max", "imbal", "%Total", "wall min", "wall avg", "wall max");
+  phase_id order[PH_COUNT];
+  int n = tree_order(order);
+  for (int k = 0; k < n; k++) {
+    phase_id p = order[k];
+    int nested = timing_phase_parent(p) != PH_COUNT;
+    if (nested && R->vmax[V_CALLS + p] == 0) continue;   /* nested and never run: omit */
+    double avg = R->vsum[V_CPU + p] / P;
+    char label[64];
+    snprintf(label, sizeof label, "%s%s", nested ? "  " : "", names[p]);
+    fprintf(out, "%-38s %9.0f %10.4f %10.4f %10.4f %6.2f %6.1f %10.4f %10.4f %10.4f\n", label,
+            R->vmax[V_CALLS + p], R->vmin[V_CPU + p], avg, R->vmax[V_CPU + p],
+            avg > 0 ? R->vmax[V_CPU + p] / avg : 1.0, tot_cpu > 0 ? 100 * avg / tot_cpu : 0.0,
+            R->vmin[V_WALL + p], R->vsum[V_WALL + p] / P, R->vmax[V_WALL + p]);
+  }
+  double rows_cpu = 0, rows_wall = 0;
+  for (int p = 0; p < PH_TOTAL; p++) { rows_cpu += R->vsum[V_CPU + p] / P; rows_wall += R->vsum[V_WALL + p] / P; }
+  fprintf(out, "Table 2 rows sum to %.1f%% of Total CPU and %.1f%% of Total wall (avg over ranks).\n",
+          tot_cpu > 0 ? 100 * rows_cpu / tot_cpu : 0.0, tot_wall > 0 ? 100 * rows_wall / tot_wall : 0.0);
+  fprintf(out, "CPU inside MPI waits (carved out above): min %.4f avg %.4f max %.4f s\n",
+          R->vmin[V_WAIT], R->vsum[V_WAIT] / P, R->vmax[V_WAIT]);
+  fprintf(out, "Counts:");
+  for (int c = 0; c < CNT_COUNT; c++)
+    fprintf(out, "%s %s %.0f", c ? "," : "", count_text[c], R->cnt[c]);
+  fprintf(out, " (messages, bytes, element evaluations summed over ranks)\n");
+
+  /* per rank: element phase, thread imbalance, measured vs predicted share */
+  double mat_sum = 0;
+  int have_thr = 0, have_pred = 0;
+  for (int r = 0; r < P; r++) {
+    mat_sum += R->g[r * G_N + G_MAT];
+    have_thr |= R->g[r * G_N + G_THR_IMB] >= 0;
+    have_pred |= R->g[r * G_N + G_PRED] >= 0;
+  }
+  if (P == 1 && !have_thr && !have_pred) return;
+  fprintf(out, "Per rank (CPU s):  rank %10s %10s %10s %10s", "Matrices", "GMRES", "Total", "MPI wait");
+  if (have_thr) fprintf(out, " %9s", "thr imbal");
+  if (have_pred) fprintf(out, " %9s %9s %8s", "measured", "predicted", "error");
+  fputc('\n', out);
+  double worst = 0;
+  for (int r = 0; r < P; r++) {
+    const double *g = R->g + r * G_N;
+    fprintf(out, "                  %5d %10.4f %10.4f %10.4f %10.4f", r, g[G_MAT], g[G_GMRES],
+            g[G_TOTAL], g[G_WAIT]);
+    if (have_thr) {
+      if (g[G_THR_IMB] >= 0) fprintf(out, " %9.3f", g[G_THR_IMB]);
+      else fprintf(out, " %9s", "-");
+    }
+    if (have_pred) {
+      double meas = mat_sum > 0 ? g[G_MAT] / mat_sum : 0;
+      fprintf(out, " %8.2f%%", 100 * meas);
+      if (g[G_PRED] > 0) {
+        double err = 100 * (meas - g[G_PRED]) / g[G_PRED];
+        if (fabs(err) > worst) worst = fabs(err);
+        fprintf(out, " %8.2f%% %+7.1f%%", 100 * g[G_PRED], err);
+      } else if (g[G_PRED] == 0) {
+        fprintf(out, " %8.2f%% %8s", 0.0, "-");
+      } else {
+        fprintf(out, " %9s %8s", "-", "-");
+      }
+    }
+    fputc('\n', out);
+  }
+  if (have_thr) fprintf(out, "thr imbal = max/avg of per-thread CPU in the element phase.\n");
+  if (have_pred)
+    fprintf(out, "measured = rank's share of Matrices CPU; predicted = balance cost model; worst |error| %.1f%%\n", worst);
+}
+
+static void json_str(FILE *f, const char *s)
+{
+  if (!s) { fputs("null", f); return; }
+  fputc('"', f);
+  for (const unsigned char *c = (const unsigned char *)s; *c; c++) {
+    if (*c == '"' || *c == '\\') fprintf(f, "\\%c", *c);
+    else if (*c < 0x20) fprintf(f, "\\u%04x", *c);
+    else fputc(*c, f);
+  }
+  fputc('"', f);
+}
+
+static void json_num(FILE *f, double x)
+{
+  if (isfinite(x)) fprintf(f, "%.12g", x);
+  else fputs("null", f);
+}
+
+static int write_json(const char *path, const timing_info *info, const reduced *R)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) return ps_error(PS_EINPUT, "cannot write timing JSON '%s': %s", path, strerror(errno));
+  const int P = R->size;
+  fprintf(f, "{\n  \"ranks\": %d,\n  \"threads\": %d,\n  \"bind\": %s,\n  \"strategy\": ",
+          P, info && info->threads > 0 ? info->threads : 1,
+          info && info->bind ? "true" : "false");
+  json_str(f, info ? info->strategy : NULL);
+  fputs(",\n  \"precond\": ", f);
+  json_str(f, info ? info->precond : NULL);
+  fputs(",\n  \"deck\": ", f);
+  json_str(f, info ? info->deck : NULL);
+  fprintf(f, ",\n  \"model\": {\"nodes\": %lld, \"elements\": %lld, \"equations\": %lld",
+          info ? info->nodes : 0, info ? info->elements : 0, info ? info->equations : 0);
+  for (int t = 0; t < 5; t++) fprintf(f, ", \"%s\": %lld", type_names[t], info ? info->elems_by_type[t] : 0);
+  fputs("},\n  \"dt\": ", f);
+  json_num(f, info ? info->dt : 0);
+  fprintf(f, ",\n  \"steps\": %lld,\n  \"phases\": [\n", info ? info->steps : (long long)R->cnt[CNT_STEPS]);
+  /* Table 2 rows in study order, then nested phases, Total last */
+  phase_id order[PH_COUNT];
+  int n = 0;
+  for (int p = 0; p < PH_TOTAL; p++) order[n++] = (phase_id)p;
+  for (int p = PH_TOTAL + 1; p < PH_COUNT; p++) order[n++] = (phase_id)p;
+  order[n++] = PH_TOTAL;
+  for (int k = 0; k < n; k++) {
+    phase_id p = order[k], par = timing_phase_parent(p);
+    fputs("    {\"name\": ", f);
+    json_str(f, names[p]);
+    fprintf(f, ", \"calls\": %.0f", R->vmax[V_CALLS + p]);
+    const char *key[6] = { "cpu_min", "cpu_avg", "cpu_max", "wall_min", "wall_avg", "wall_max" };
+    double val[6] = { R->vmin[V_CPU + p], R->vsum[V_CPU + p] / P, R->vmax[V_CPU + p],
+                      R->vmin[V_WALL + p], R->vsum[V_WALL + p] / P, R->vmax[V_WALL + p] };
+    for (int i = 0; i < 6; i++) { fprintf(f, ", \"%s\": ", key[i]); json_num(f, val[i]); }
+    fputs(", \"parent\": ", f);
+    json_str(f, par == PH_COUNT ? NULL : names[par]);
+    fprintf(f, "}%s\n", k + 1 < n ? "," : "");
+  }
+  fputs("  ],\n  \"counts\": {", f);
+  for (int c = 0; c < CNT_COUNT; c++) {
+    fprintf(f, "%s\"%s\": ", c ? ", " : "", count_json[c]);
+    json_num(f, R->cnt[c]);
+  }
+  fputs("},\n  \"per_rank\": [", f);
+  double mat_sum = 0;
+  for (int r = 0; r < P; r++) mat_sum += R->g[r * G_N + G_MAT];
+  for (int r = 0; r < P; r++) {
+    const double *g = R->g + r * G_N;
+    fprintf(f, "%s\n    {\"rank\": %d, \"matrices_cpu\": ", r ? "," : "", r);
+    json_num(f, g[G_MAT]);
+    fputs(", \"gmres_cpu\": ", f); json_num(f, g[G_GMRES]);
+    fputs(", \"total_cpu\": ", f); json_num(f, g[G_TOTAL]);
+    fputs(", \"wait_cpu\": ", f); json_num(f, g[G_WAIT]);
+    fputs(", \"thread_imbalance\": ", f);
+    if (g[G_THR_IMB] >= 0) json_num(f, g[G_THR_IMB]); else fputs("null", f);
+    fputs(", \"measured_share\": ", f); json_num(f, mat_sum > 0 ? g[G_MAT] / mat_sum : 0);
+    fputs(", \"predicted_share\": ", f);
+    if (g[G_PRED] >= 0) json_num(f, g[G_PRED]); else fputs("null", f);
+    fputc('}', f);
+  }
+  fputs("\n  ]\n}\n", f);
+  int bad = ferror(f);
+  if (fclose(f) || bad) return ps_error(PS_EINPUT, "cannot write timing JSON '%s': write failed", path);
+  return PS_OK;
+}
+
+int timing_report(const timing_info *info, FILE *out, const char *json_path)
+{
+  int mpi_up = 0, mpi_down = 0, rank = 0;
+  MPI_Initialized(&mpi_up);
+  if (mpi_up) MPI_Finalized(&mpi_down);
+  const int use_mpi = mpi_up && !mpi_down;
+  reduced R;
+  memset(&R, 0, sizeof R);
+  R.size = 1;
+  if (use_mpi) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &R.size);
+  }
+
+  double v[V_N], g[G_N];
+  for (int p = 0; p < PH_COUNT; p++) {
+    long long calls;
+    snapshot((phase_id)p, &v[V_CPU + p], &v[V_WALL + p], &calls);
+    v[V_CALLS + p] = (double)calls;
+  }
+  v[V_WAIT] = timing_wait_cpu();
+  for (int i = V_WAIT + 1; i < V_N; i++) v[i] = 0;
+  g[G_MAT] = v[V_CPU + PH_MATRICES];
+  g[G_GMRES] = v[V_CPU + PH_GMRES];
+  g[G_TOTAL] = v[V_CPU + PH_TOTAL];
+  g[G_WAIT] = v[V_WAIT];
+  g[G_THR_IMB] = thread_imbalance();
+  g[G_PRED] = info ? info->predicted_share : -1;
+  double cmax[CNT_COUNT], csum[CNT_COUNT];
+
+  if (rank == 0) R.g = ps_malloc(sizeof(double) * (size_t)R.size * G_N);
+  if (use_mpi) {
+    MPI_Reduce(v, R.vmin, V_N, MPI_DOUBLE, MPI_MIN, 0, MPI_COMM_WORLD);
+    MPI_Reduce(v, R.vmax, V_N, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    MPI_Reduce(v, R.vsum, V_N, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+    MPI_Reduce(counters, cmax, CNT_COUNT, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    MPI_Reduce(counters, csum, CNT_COUNT, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+    MPI_Gather(g, G_N, MPI_DOUBLE, R.g, G_N, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  } else {
+    memcpy(R.vmin, v, sizeof v);
+    memcpy(R.vmax, v, sizeof v);
+    memcpy(R.vsum, v, sizeof v);
+    memcpy(cmax, counters, sizeof cmax);
+    memcpy(csum, counters, sizeof csum);
+    memcpy(R.g, g, sizeof g);
+  }
+
+  int rc = PS_OK;
+  char msg[512] = "";
+  if (rank == 0) {
+    for (int c = 0; c < CNT_COUNT; c++) R.cnt[c] = count_summed(c) ? csum[c] : cmax[c];
+    if (out) { print_table(out, info, &R); fflush(out); }
+    if (json_path) {
+      rc = write_json(json_path, info, &R);
+      if (rc) snprintf(msg, sizeof msg, "%s", ps_errmsg());
+    }
+    free(R.g);
+  }
+  if (use_mpi) {   /* every rank returns rank 0's verdict, with its message */
+    MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (rc) {
+      MPI_Bcast(msg, (int)sizeof msg, MPI_CHAR, 0, MPI_COMM_WORLD);
+      if (rank) ps_error(rc, "%s", msg);
+    }
+  }
+  return rc;
+}
