@@ -20,7 +20,8 @@ static void owners_sift_down(int *heap, int n, const gidx *cnt, int i)
 
 /* Pass 1: a node touched by one rank belongs to it (no choice). Pass 2, shared nodes in
  * index order: the touching rank that owns the fewest nodes so far, ties to the lowest
- * rank. Pass 3: untouched nodes to the least loaded rank. Cost: O(sum of node degrees +
+ * rank, then sweeps that hand shared nodes on to touching ranks owning 2+ fewer. Pass 3:
+ * untouched nodes to the least loaded rank. Cost: O(sum of node degrees +
  * untouched·log P); each node scans only the ranks of its own elements. */
 void balance_node_owners(const model *m, const int *part, int nparts, int *owner)
 {
@@ -45,6 +46,24 @@ void balance_node_owners(const model *m, const int *part, int nparts, int *owner
     }
     owner[n] = best;
     cnt[best]++;
+  }
+  /* Pass 2 is myopic (a rank's final count is unknown when its first shared nodes are
+   * dealt): improve by moving a shared node to a touching rank that owns at least two
+   * fewer, until none moves (each move lowers the sum of squared counts, so this ends). */
+  for (int sweep = 0; sweep < 100; sweep++) {
+    gidx moved = 0;
+    for (gidx n = 0; n < nn; n++) {
+      int o = owner[n], best = o;
+      if (o < 0) continue;
+      for (gidx k = nptr[n]; k < nptr[n + 1]; k++) {
+        int r = part[nelems[k]];
+        if (cnt[r] < cnt[best] || (cnt[r] == cnt[best] && r < best)) best = r;
+      }
+      if (best != o && cnt[best] + 1 < cnt[o]) {
+        owner[n] = best; cnt[o]--; cnt[best]++; moved++;
+      }
+    }
+    if (!moved) break;
   }
   int *heap = ps_malloc((size_t)nparts * sizeof *heap);
   for (int r = 0; r < nparts; r++) heap[r] = r;

@@ -20,13 +20,7 @@
 #include "../balance/balance.h"
 #include "../src/error.h"
 
-typedef struct {
-  model *m;
-  gidx *lat;      /* lattice position -> node index, -1 if not made yet */
-  gidx cap;
-} synth_ctx;
-
-static gidx synth_new_node(model *m, gidx *cap, double x, double y, double z)
+static inline gidx synth_new_node(model *m, gidx *cap, double x, double y, double z)
 {
   if (m->nnode == *cap) {
     *cap = *cap ? 2 * *cap : 1024;
@@ -39,7 +33,7 @@ static gidx synth_new_node(model *m, gidx *cap, double x, double y, double z)
   return n;
 }
 
-static void synth_canopy(model *m, int sectors, gidx nmem, int type, gidx ncable, int nmass,
+static inline void synth_canopy(model *m, int sectors, gidx nmem, int type, gidx ncable, int nmass,
                          int wrinkle)
 {
   model_init(m);
@@ -79,7 +73,7 @@ static void synth_canopy(model *m, int sectors, gidx nmem, int type, gidx ncable
     }
   }
   gidx skirt = (full > 0 ? full : 1) * step;   /* outer edge of the last full ring */
-  gidx conf = synth_new_node(m, &cap, 0, 0, -15.0);
+  gidx conf = ncable || nmass ? synth_new_node(m, &cap, 0, 0, -15.0) : -1;
   int nlines = ncable < sectors ? (int)ncable : sectors;
   gidx *last = calloc((size_t)(nlines ? nlines : 1), sizeof *last);
   for (int l = 0; l < nlines; l++) {
@@ -127,7 +121,7 @@ static void synth_canopy(model *m, int sectors, gidx nmem, int type, gidx ncable
   m->secs[2] = (section){SEC_MASS, -1, -1, 998.0, 0};
 }
 
-static void synth_g12(model *m) { synth_canopy(m, 64, 2182, ELEM_M3D9, 3037, 9, 1); }
+static inline void synth_g12(model *m) { synth_canopy(m, 64, 2182, ELEM_M3D9, 3037, 9, 1); }
 
 #define SYNTH_FAIL(...) do { fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); \
     fprintf(stderr, __VA_ARGS__); fputc('\n', stderr); exit(1); } while (0)
