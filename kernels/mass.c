@@ -39,8 +39,10 @@ int mass_consistent_elem(int type, const real *X, real rho, real section_value, 
     if (!(detJ > 0)) return KERN_INVERTED;
     const real wt = rho * section_value * detJ * rule->w[g];
     for (int a = 0; a < nn; a++)
-      for (int b = 0; b < nn; b++) mc[a * nn + b] += wt * N[a] * N[b];
+      for (int b = a; b < nn; b++) mc[a * nn + b] += wt * N[a] * N[b];
   }
+  for (int a = 0; a < nn; a++) /* exactly symmetric */
+    for (int b = 0; b < a; b++) mc[a * nn + b] = mc[b * nn + a];
   return KERN_OK;
 }
 

@@ -1,0 +1,187 @@
+/* t007_pressure_closed: uniform pressure on a closed, smoothly distorted cube surface meshed with
+ * T3, Q4 or Q9 (2x2 cells per face): zero net force, and nodal forces f = -p dV/dx where V is
+ * the signed volume (1/3) int x.n da by the node-order normal (finite difference of V). With
+ * inward normals V < 0, so f = +p d|V|/dx pushes outward (how an inflated bag is meshed). */
+/* ---- test helpers (each kernel test carries its own copy: tests are single files) ---- */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../kernels/kernel.h"
+
+static int nfail = 0;
+#define EXPECT(cond, ...) do { if (!(cond)) { nfail++; printf("%s:%d: ", __FILE__, __LINE__); \
+  printf(__VA_ARGS__); printf("\n"); } } while (0)
+
+static unsigned long long rng_state = 88172645463325252ull;
+static __attribute__((unused)) real rnd(void) /* uniform in [-1, 1) */
+{
+  rng_state ^= rng_state << 13; rng_state ^= rng_state >> 7; rng_state ^= rng_state << 17;
+  return (real)(rng_state >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+static __attribute__((unused)) real norm(int n, const real *a)
+{ real s = 0; for (int i = 0; i < n; i++) s += a[i] * a[i]; return sqrt(s); }
+static __attribute__((unused)) real diffnorm(int n, const real *a, const real *b)
+{ real s = 0; for (int i = 0; i < n; i++) s += (a[i] - b[i]) * (a[i] - b[i]); return sqrt(s); }
+
+/* rotation matrix from an axis (normalized here) and an angle */
+static __attribute__((unused)) void rotation(real ax, real ay, real az, real ang, real Q[9])
+{
+  const real l = sqrt(ax * ax + ay * ay + az * az); ax /= l; ay /= l; az /= l;
+  const real c = cos(ang), s = sin(ang), C = 1 - c;
+  const real q[9] = {c + ax * ax * C, ax * ay * C - az * s, ax * az * C + ay * s,
+                     ay * ax * C + az * s, c + ay * ay * C, ay * az * C - ax * s,
+                     az * ax * C - ay * s, az * ay * C + ax * s, c + az * az * C};
+  memcpy(Q, q, sizeof q);
+}
+static __attribute__((unused)) void matvec3(const real Q[9], const real *v, real *w)
+{ for (int i = 0; i < 3; i++) w[i] = Q[3 * i] * v[0] + Q[3 * i + 1] * v[1] + Q[3 * i + 2] * v[2]; }
+
+/* parametric node positions of a membrane type (T3: unit triangle, Q4/Q9: [-1,1]^2) */
+static __attribute__((unused)) void node_params(int type, real *xi, real *eta)
+{
+  static const real t3[6] = {0, 0, 1, 0, 0, 1};
+  static const real q9[18] = {-1, -1, 1, -1, 1, 1, -1, 1, 0, -1, 1, 0, 0, 1, -1, 0, 0, 0};
+  const int nn = kernel_nnode(type);
+  for (int a = 0; a < nn; a++) {
+    xi[a] = type == ELEM_M3D3 ? t3[2 * a] : q9[2 * a];
+    eta[a] = type == ELEM_M3D3 ? t3[2 * a + 1] : q9[2 * a + 1];
+  }
+}
+/* A membrane in its local plane (size ~1), optionally distorted and curved (z bump), then
+ * rotated by Q and shifted: Xl[3n] the local (unrotated) coordinates, X[3n] the placed ones. */
+static __attribute__((unused)) void make_element(int type, real distort, real bump, const real Q[9], real *Xl, real *X)
+{
+  real xi[9], eta[9];
+  node_params(type, xi, eta);
+  const int nn = kernel_nnode(type);
+  const real sc = type == ELEM_M3D3 ? 1.0 : 0.5;
+  for (int a = 0; a < nn; a++) {
+    real x = sc * xi[a] + distort * (0.3 * xi[a] * eta[a] + 0.1 * rnd());
+    real y = sc * eta[a] + distort * (0.2 * xi[a] + 0.1 * rnd());
+    Xl[3 * a] = x; Xl[3 * a + 1] = y; Xl[3 * a + 2] = bump * (x * x - 0.5 * y * y + 0.3 * x * y);
+    matvec3(Q, Xl + 3 * a, X + 3 * a);
+    X[3 * a] += 0.7; X[3 * a + 1] -= 1.3; X[3 * a + 2] += 2.1;
+  }
+}
+/* u = Q (Fd - I) Xl + jitter * random */
+static __attribute__((unused)) void deform(int nn, const real Fd[9], const real Q[9], const real *Xl, real jitter, real *u)
+{
+  for (int a = 0; a < nn; a++) {
+    real d[3], w[3];
+    matvec3(Fd, Xl + 3 * a, d);
+    for (int i = 0; i < 3; i++) d[i] -= Xl[3 * a + i];
+    matvec3(Q, d, w);
+    for (int i = 0; i < 3; i++) u[3 * a + i] = w[i] + jitter * rnd();
+  }
+}
+
+#define M 2
+#define NL (2 * M + 1)
+#define MAXE (6 * M * M * 2)
+static int nelem, conn[MAXE][9], etype;
+static real xg[3 * NL * NL * NL];
+
+static void phi(const real *P, real *x)
+{
+  x[0] = P[0] + 0.15 * sin(1.3 * P[1] + 0.4 * P[2]) + 0.05 * P[0] * P[1];
+  x[1] = P[1] + 0.12 * cos(0.7 * P[2] + P[0]) - 0.1 * P[2] * P[2];
+  x[2] = P[2] + 0.1 * sin(P[0] + 2 * P[1]);
+}
+
+static void build(int type, int inward)
+{
+  static const real fn[6][3][3] = { /* centre, a, b with a x b outward */
+    {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {0, 1, 0}, {1, 0, 0}},
+    {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+    {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
+  real xi[9], eta[9];
+  node_params(type == ELEM_M3D3 ? ELEM_M3D4 : type, xi, eta);
+  etype = type; nelem = 0;
+  for (int f = 0; f < 6; f++)
+    for (int i = 0; i < M; i++)
+      for (int j = 0; j < M; j++) {
+        const real *c = fn[f][0], *a = fn[f][inward ? 2 : 1], *b = fn[f][inward ? 1 : 2];
+        int nodes[9];
+        const int nn = type == ELEM_M3D3 ? 4 : kernel_nnode(type);
+        for (int k = 0; k < nn; k++) {
+          const real s = -1 + (2 * i + 1 + xi[k]) / M, t = -1 + (2 * j + 1 + eta[k]) / M;
+          real P[3];
+          int key = 0;
+          for (int d = 0; d < 3; d++) { P[d] = c[d] + s * a[d] + t * b[d]; key = key * NL + (int)lround((P[d] + 1) * M); }
+          phi(P, xg + 3 * key);
+          nodes[k] = key;
+        }
+        if (type == ELEM_M3D3) {
+          conn[nelem][0] = nodes[0]; conn[nelem][1] = nodes[1]; conn[nelem][2] = nodes[2]; nelem++;
+          conn[nelem][0] = nodes[0]; conn[nelem][1] = nodes[2]; conn[nelem][2] = nodes[3]; nelem++;
+        } else {
+          memcpy(conn[nelem], nodes, sizeof nodes); nelem++;
+        }
+      }
+}
+
+static void gather(int e, const real *x, real *Xe)
+{
+  for (int a = 0; a < kernel_nnode(etype); a++) for (int i = 0; i < 3; i++) Xe[3 * a + i] = x[3 * conn[e][a] + i];
+}
+
+static real volume(const real *x)
+{
+  const kernel_rule *R = kernel_rule_of(etype, 0);
+  const int nn = R->nn;
+  real V = 0, Xe[27];
+  for (int e = 0; e < nelem; e++) {
+    gather(e, x, Xe);
+    for (int g = 0; g < R->ng; g++) {
+      real p[3] = {0, 0, 0}, a1[3] = {0, 0, 0}, a2[3] = {0, 0, 0};
+      for (int a = 0; a < nn; a++) for (int i = 0; i < 3; i++) {
+        p[i] += R->N[g * nn + a] * Xe[3 * a + i];
+        a1[i] += R->dNxi[g * nn + a] * Xe[3 * a + i]; a2[i] += R->dNeta[g * nn + a] * Xe[3 * a + i];
+      }
+      const real n[3] = {a1[1] * a2[2] - a1[2] * a2[1], a1[2] * a2[0] - a1[0] * a2[2], a1[0] * a2[1] - a1[1] * a2[0]};
+      V += R->w[g] * (p[0] * n[0] + p[1] * n[1] + p[2] * n[2]) / 3;
+    }
+  }
+  return V;
+}
+
+int main(void)
+{
+  const int types[3] = {ELEM_M3D3, ELEM_M3D4, ELEM_M3D9};
+  const int used_n = NL * NL * NL;
+  for (int it = 0; it < 3; it++)
+    for (int inward = 0; inward < 2; inward++) {
+      const int type = types[it], nn = kernel_nnode(type);
+      memset(xg, 0, sizeof xg);
+      build(type, inward);
+      const real p = 23.94;
+      static real fg[3 * NL * NL * NL], Xe[27], ue[27], fe[27];
+      memset(fg, 0, sizeof fg); memset(ue, 0, sizeof ue);
+      for (int e = 0; e < nelem; e++) {
+        gather(e, xg, Xe);
+        EXPECT(pressure_force_elem(type, Xe, ue, p, fe, NULL) == KERN_OK, "rc");
+        for (int a = 0; a < nn; a++) for (int i = 0; i < 3; i++) fg[3 * conn[e][a] + i] += fe[3 * a + i];
+      }
+      const real V = volume(xg);
+      EXPECT(inward ? V < -7 : V > 7, "%s inward=%d: volume %.6g", kernel_name(type), inward, V);
+      real net[3] = {0, 0, 0}, err = 0, fn = 0, work = 0;
+      const real h = 1e-6;
+      for (int k = 0; k < used_n; k++)
+        for (int i = 0; i < 3; i++) {
+          net[i] += fg[3 * k + i];
+          if (fg[3 * k + i] == 0 && xg[3 * k] == 0 && xg[3 * k + 1] == 0 && xg[3 * k + 2] == 0) continue;
+          const real x0 = xg[3 * k + i];
+          xg[3 * k + i] = x0 + h; const real Vp = volume(xg);
+          xg[3 * k + i] = x0 - h; const real Vm = volume(xg);
+          xg[3 * k + i] = x0;
+          const real want = -p * (Vp - Vm) / (2 * h);
+          err += (fg[3 * k + i] - want) * (fg[3 * k + i] - want); fn += want * want;
+          work += fg[3 * k + i] * x0;
+        }
+      EXPECT(sqrt(err / fn) < 1e-7, "%s inward=%d: |f + p dV/dx| / |p dV/dx| = %.3e", kernel_name(type), inward, sqrt(err / fn));
+      EXPECT(norm(3, net) < 1e-11 * sqrt(fn), "%s inward=%d: net force %.3e", kernel_name(type), inward, norm(3, net));
+      EXPECT(inward ? work > 0 : work < 0, "%s inward=%d: pressure pushes the wrong way", kernel_name(type), inward);
+    }
+  return nfail ? 1 : 0;
+}
