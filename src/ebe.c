@@ -13,6 +13,10 @@
 #include <string.h>
 #include <time.h>
 
+/* Below this many elements a block runs on the calling thread: a fork-join costs more
+ * than the work (the results are the same bits either way). */
+#define EBE_OMP_MIN 64
+
 static double thread_cpu_now(void)
 {
   struct timespec ts;
@@ -122,7 +126,7 @@ void ebe_set_time(ebe_ctx *e, const model *m, real t, real ramp)
 /* Gather corner slots into nodes: out[3n+c] = sum over the node's slots, ascending. */
 static void gather_for_nodes(const decomp *d, const real *corner, real *out)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (d->nloc >= 4 * EBE_OMP_MIN)
   for (lidx n = 0; n < d->nloc; n++) {
     real s0 = 0, s1 = 0, s2 = 0;
     for (lidx k = d->slot_ptr[n]; k < d->slot_ptr[n + 1]; k++) {
@@ -195,7 +199,7 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     timing_start(ph);
     const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
     const int nd = b->ndof;
-#pragma omp parallel reduction(max : worst)
+#pragma omp parallel reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
     {
       double c0 = thread_cpu_now();
       real ue[KERN_MAX_DOF], ve[KERN_MAX_DOF], Fe[KERN_MAX_DOF];
@@ -233,7 +237,7 @@ void ebe_apply(ebe_ctx *e, const real *x, real *y)
     real *corner = e->corner + 3 * (size_t)b->slot0;
     const int nd = b->ndof;
     if (b->type == ELEM_MASS) { memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real)); continue; }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++) {
       real xe[KERN_MAX_DOF];
       elem_local(b, i, x, xe);
@@ -258,7 +262,7 @@ void ebe_diag(ebe_ctx *e, real *diag)
     real *corner = e->corner + 3 * (size_t)b->slot0;
     const int nd = b->ndof;
     if (b->type == ELEM_MASS) { memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real)); continue; }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
       for (int r = 0; r < nd; r++) corner[(size_t)i * nd + r] = b->K[(size_t)i * nd * nd + (size_t)r * nd + r];
   }
@@ -274,7 +278,7 @@ static void mass_corners(ebe_ctx *e, const unsigned char *mask, real g, const re
     elem_block *b = &d->blocks[bi];
     real *corner = e->corner + 3 * (size_t)b->slot0;
     real secval = b->type <= ELEM_M3D9 ? b->ms.t : b->type == ELEM_T3D2 ? b->cs.A : b->point_mass;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++) {
       real mn[KERN_MAX_NODES];
       real *c = corner + (size_t)i * 3 * b->nnode;

@@ -18,8 +18,10 @@
 #include "ebe.h"
 #include "error.h"
 #include "gmres.h"
+#include "hht.h"
 #include "history.h"
 #include "timing.h"
+#include "vec.h"
 #include "vtk.h"
 
 #include <math.h>
@@ -49,7 +51,8 @@ typedef struct {
   gidx ncl; lidx *cl_dof; real *cl_val; int *cl_amp;
   solver_opts so;
   /* current increment's coefficients */
-  real alpha, beta, gamma, dt, ca, cv;
+  hht_params hp;
+  real alpha, cv;
   int dynamic;
   /* output */
   history hist;
@@ -63,14 +66,55 @@ typedef struct {
   real last_res;
 } run_ctx;
 
+/* ---------- HHT algebra (hht.h) ---------- */
+
+hht_params hht_params_make(real alpha, real dt)
+{
+  hht_params p;
+  p.alpha = alpha; p.dt = dt;
+  p.beta = 0.25 * (1 - alpha) * (1 - alpha);
+  p.gamma = 0.5 * (1 - 2 * alpha);
+  p.ca = 1.0 / (p.beta * dt * dt);
+  p.cv = p.gamma / (p.beta * dt);
+  return p;
+}
+
+void hht_predict(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
+                 const unsigned char *fixed, const real *fixval, real *u1)
+{
+  for (lidx i = 0; i < n; i++)
+    u1[i] = fixed && fixed[i] ? fixval[i] : u0[i] + p->dt * v0[i] + 0.5 * p->dt * p->dt * a0[i];
+}
+
+void hht_kinematics(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
+                    const real *u1, real *v1, real *a1)
+{
+  const real b = p->beta, g = p->gamma, dt = p->dt;
+  for (lidx i = 0; i < n; i++) {
+    a1[i] = (u1[i] - u0[i] - dt * v0[i]) / (b * dt * dt) - (0.5 / b - 1.0) * a0[i];
+    v1[i] = v0[i] + dt * ((1.0 - g) * a0[i] + g * a1[i]);
+  }
+}
+
+void hht_residual(const hht_params *p, lidx n, const real *F, const real *P, const real *M,
+                  const real *C, const real *a1, const real *v1, const real *v0, const real *Q0,
+                  const unsigned char *fixed, real *G)
+{
+  const real w = 1.0 + p->alpha;
+  for (lidx i = 0; i < n; i++) {
+    real g = F[i] - w * P[i] + M[i] * a1[i] + w * C[i] * v1[i] - p->alpha * (C[i] * v0[i] + Q0[i]);
+    G[i] = fixed && fixed[i] ? 0.0 : g;
+  }
+}
+
+void hht_nodal_diagonal(const hht_params *p, lidx n, const real *M, const real *C, real *Dg)
+{
+  for (lidx i = 0; i < n; i++) Dg[i] = M[i] * p->ca + (1.0 + p->alpha) * p->cv * C[i];
+}
+
 /* ---------- system-mode vector helpers (owned dofs, global reductions) ---------- */
 
-static real dot_local(const real *x, const real *y, lidx n)
-{
-  real s = 0;
-  for (lidx i = 0; i < n; i++) s += x[i] * y[i];
-  return s;
-}
+static real dot_local(const real *x, const real *y, lidx n) { return vec_dot_blocked(n, x, y); }
 
 static real norm2(run_ctx *rc, const real *x)
 {
@@ -111,7 +155,7 @@ static void op_precond(void *ctx, const real *x, real *y)
 static void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out)
 {
   run_ctx *rc = ctx;
-  for (int k = 0; k < nd; k++) out[k] = dot_local(x[k], y[k], rc->n);
+  vec_dots_blocked(rc->n, nd, x, y, out);
   timing_start(PH_GMRES_REDUCE);
   comm_allreduce_sum(rc->t, out, nd);
   timing_stop(PH_GMRES_REDUCE);
@@ -191,18 +235,13 @@ static const char *inc_reason[] = {"converged", "Newton did not converge", "an e
 /* kinematics of the iterate: a1, v1 from u1 (owned dofs) */
 static void kinematics(run_ctx *rc)
 {
-  if (!rc->dynamic) return;
-  const real b = rc->beta, g = rc->gamma, dt = rc->dt;
-  for (lidx i = 0; i < rc->n; i++) {
-    rc->a1[i] = (rc->u1[i] - rc->u0[i] - dt * rc->v0[i]) / (b * dt * dt) - (0.5 / b - 1.0) * rc->a0[i];
-    rc->v1[i] = rc->v0[i] + dt * ((1.0 - g) * rc->a0[i] + g * rc->a1[i]);
-  }
+  if (rc->dynamic) hht_kinematics(&rc->hp, rc->n, rc->u0, rc->v0, rc->a0, rc->u1, rc->v1, rc->a1);
 }
 
 /* Residual G at the iterate (system mode), element matrices if want_K. Collective. */
 static int residual(run_ctx *rc, int want_K)
 {
-  const real w = 1.0 + rc->alpha;
+  const real w = rc->dynamic ? 1.0 + rc->alpha : 1.0;
   timing_start(PH_GMRES_HALO);
   comm_localize(rc->t, rc->u1, 3);
   if (rc->dynamic) comm_localize(rc->t, rc->v1, 3);
@@ -212,12 +251,10 @@ static int residual(run_ctx *rc, int want_K)
   comm_globalize(rc->t, rc->F, 3);
   timing_stop(PH_MAT_GATHER);
   timing_count(CNT_ELEM_EVALS, rc->d->nelem);
-  for (lidx i = 0; i < rc->n; i++) {
-    real g = rc->F[i] - w * rc->Pn[i];
-    if (rc->dynamic)
-      g += rc->M[i] * rc->a1[i] + w * rc->C[i] * rc->v1[i] - rc->alpha * (rc->C[i] * rc->v0[i] + rc->Q0[i]);
-    rc->G[i] = rc->fixed[i] ? 0.0 : g;
-  }
+  if (rc->dynamic)
+    hht_residual(&rc->hp, rc->n, rc->F, rc->Pn, rc->M, rc->C, rc->a1, rc->v1, rc->v0, rc->Q0, rc->fixed, rc->G);
+  else
+    for (lidx i = 0; i < rc->n; i++) rc->G[i] = rc->fixed[i] ? 0.0 : rc->F[i] - rc->Pn[i];
   return comm_allreduce_int_max(rc->t, st);
 }
 
@@ -228,11 +265,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
   ebe_set_time(rc->e, rc->m, t1, ramp);
   nodal_loads(rc, t1, ramp, rc->Pn);
   /* predictor */
-  for (lidx i = 0; i < n; i++) {
-    if (rc->dynamic) rc->u1[i] = rc->u0[i] + rc->dt * rc->v0[i] + 0.5 * rc->dt * rc->dt * rc->a0[i];
-    else rc->u1[i] = rc->u0[i];
-    if (rc->fixed[i]) rc->u1[i] = rc->fixval[i];
-  }
+  if (rc->dynamic) hht_predict(&rc->hp, n, rc->u0, rc->v0, rc->a0, rc->fixed, rc->fixval, rc->u1);
+  else
+    for (lidx i = 0; i < n; i++) rc->u1[i] = rc->fixed[i] ? rc->fixval[i] : rc->u0[i];
   kinematics(rc);
   timing_stop(PH_NEWMARK);
   real ref = 0, dun = 0, incn = 0;
@@ -265,7 +300,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
     if (k >= rc->so.max_iter) return INC_NEWTON;
     /* Jacobi diagonal of K_eff */
     timing_start(PH_GMRES);
-    for (lidx i = 0; i < n; i++) rc->Dg[i] = rc->dynamic ? rc->M[i] * rc->ca + (1.0 + rc->alpha) * rc->cv * rc->C[i] : 0.0;
+    if (rc->dynamic) hht_nodal_diagonal(&rc->hp, n, rc->M, rc->C, rc->Dg);
+    else memset(rc->Dg, 0, (size_t)n * sizeof(real));
     ebe_diag(rc->e, rc->yl);
     comm_globalize(rc->t, rc->yl, 3);
     for (lidx i = 0; i < n; i++) {
@@ -447,8 +483,6 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     step_setup(rc, s);
     rc->dynamic = st->kind == STEP_DYNAMIC;
     rc->alpha = rc->dynamic ? st->alpha : 0.0;
-    rc->beta = 0.25 * (1 - rc->alpha) * (1 - rc->alpha);
-    rc->gamma = 0.5 * (1 - 2 * rc->alpha);
     int ofreq = st->output_freq ? st->output_freq : m->output_freq;
     /* history: model-level and step-level requests */
     int np = st->nprint + m->nprint;
@@ -471,9 +505,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       real h = fmin(dt, T - t);
       int cut = 0, r;
       for (;;) {
-        rc->dt = h;
-        rc->ca = 1.0 / (rc->beta * h * h);
-        rc->cv = rc->gamma / (rc->beta * h);
+        rc->hp = hht_params_make(rc->alpha, h);
+        rc->cv = rc->hp.cv;
         real ramp = rc->dynamic ? 1.0 : (t + h) / T;
         r = newton(rc, t + h, ramp);
         timing_start(PH_CONVERGENCE);
@@ -516,8 +549,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       if (cut > 0) dt = h;
       else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
       timing_start(PH_IO);
-      int last = t >= T * (1 - 1e-12);
-      err = history_write(comm, m, &rc->hist, (int)inc, time_total + t, rc->u0, last && 0);
+      err = history_write(comm, m, &rc->hist, (int)inc, time_total + t, rc->u0, 0);
       if (!err && ofreq > 0 && (inc % ofreq == 0)) {
         comm_localize(rc->t, rc->v0, 3);
         err = write_frame(rc, time_total + t);

@@ -1,0 +1,30 @@
+/* hht.h: the HHT-alpha algebra on system-mode arrays, shared by the time loop and its
+ * tests (so the tests exercise exactly the formulas the driver uses). */
+#ifndef PARASOL_HHT_H
+#define PARASOL_HHT_H
+
+#include "types.h"
+
+typedef struct {
+  real alpha, beta, gamma, dt;
+  real ca;   /* da1/du1 = 1/(beta dt^2) */
+  real cv;   /* dv1/du1 = gamma/(beta dt) */
+} hht_params;
+
+/* alpha in [-1/3, 0]: beta = (1-alpha)^2/4, gamma = (1-2 alpha)/2. */
+hht_params hht_params_make(real alpha, real dt);
+/* Constant-acceleration predictor u1 = u0 + dt v0 + dt^2/2 a0 (fixed dofs: fixval). */
+void hht_predict(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
+                 const unsigned char *fixed, const real *fixval, real *u1);
+/* a1, v1 from u1 (Newmark relations). */
+void hht_kinematics(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
+                    const real *u1, real *v1, real *a1);
+/* G = F - (1+alpha) P + M a1 + (1+alpha) C v1 - alpha (C v0 + Q0); F holds
+ * (1+alpha) Q_elem(u1, v1); fixed dofs get 0. */
+void hht_residual(const hht_params *p, lidx n, const real *F, const real *P, const real *M,
+                  const real *C, const real *a1, const real *v1, const real *v0, const real *Q0,
+                  const unsigned char *fixed, real *G);
+/* Diagonal (nodal) part of K_eff: M ca + (1+alpha) cv C. */
+void hht_nodal_diagonal(const hht_params *p, lidx n, const real *M, const real *C, real *Dg);
+
+#endif

@@ -1,0 +1,185 @@
+/* run.c: `parasol run` — parse options, read and distribute the deck, partition,
+ * decompose, run the steps, report. A library function so tests drive it in-process. */
+#include "run.h"
+#include "deck.h"
+#include "decomp.h"
+#include "distribute.h"
+#include "error.h"
+#include "model.h"
+#include "solver.h"
+#include "timing.h"
+#include "../balance/balance.h"
+
+#include <mpi.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+typedef struct {
+  const char *deck, *out, *balance, *timing_json, *restart, *weights;
+  int threads, bind, quiet, checkpoint_every, precond;
+} run_args;
+
+static int rank_of(void) { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
+
+/* Every rank parses the same argv, so every rank reaches the same verdict. */
+static int parse_int(const char *opt, const char *v, int lo, int *out)
+{
+  char *end;
+  long x = v ? strtol(v, &end, 10) : 0;
+  if (!v || *v == '\0' || *end != '\0' || x < lo || x > 1000000000)
+    return ps_error(PS_EINPUT, "%s needs an integer >= %d, got '%s'", opt, lo, v ? v : "");
+  *out = (int)x;
+  return PS_OK;
+}
+
+static int parse_run(int argc, char **argv, run_args *a)
+{
+  memset(a, 0, sizeof *a);
+  a->out = "out";
+  a->balance = "weighted";
+  a->precond = PRECOND_DEFAULT;
+  for (int i = 0; i < argc; i++) {
+    const char *o = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+#define NEEDV() do { if (!v) return ps_error(PS_EINPUT, "option %s needs a value", o); i++; } while (0)
+    if (!strcmp(o, "--out")) { NEEDV(); a->out = v; }
+    else if (!strcmp(o, "--balance")) { NEEDV(); a->balance = v; }
+    else if (!strcmp(o, "--threads")) { NEEDV(); CALL(parse_int(o, v, 1, &a->threads)); }
+    else if (!strcmp(o, "--bind")) a->bind = 1;
+    else if (!strcmp(o, "--timing-json")) { NEEDV(); a->timing_json = v; }
+    else if (!strcmp(o, "--checkpoint-every")) { NEEDV(); CALL(parse_int(o, v, 1, &a->checkpoint_every)); }
+    else if (!strcmp(o, "--restart")) { NEEDV(); a->restart = v; }
+    else if (!strcmp(o, "--weights")) { NEEDV(); a->weights = v; }
+    else if (!strcmp(o, "--quiet")) a->quiet = 1;
+    else if (!strcmp(o, "--precond")) {
+      NEEDV();
+      if (!strcasecmp(v, "jacobi")) a->precond = PRECOND_JACOBI;
+      else if (!strcasecmp(v, "amg")) a->precond = PRECOND_AMG;
+      else return ps_error(PS_EINPUT, "unknown preconditioner '%s' (jacobi or amg)", v);
+    }
+    else if (o[0] == '-') return ps_error(PS_EINPUT, "unknown option '%s' (see parasol --help)", o);
+    else if (!a->deck) a->deck = o;
+    else return ps_error(PS_EINPUT, "more than one deck given ('%s' and '%s')", a->deck, o);
+#undef NEEDV
+  }
+  if (!a->deck) return ps_error(PS_EINPUT, "run needs a deck file (see parasol --help)");
+  return PS_OK;
+}
+
+/* Rank 0 reads; the verdict and the message are shared so all ranks exit together. */
+static int read_and_share(MPI_Comm comm, const char *path, model *m)
+{
+  int rank = rank_of(), st = PS_OK;
+  model_init(m);
+  if (rank == 0) st = deck_read(path, m);
+  MPI_Bcast(&st, 1, MPI_INT, 0, comm);
+  if (st) return st;
+  if (rank == 0 && !m->sigma0) m->sigma0 = ps_calloc((size_t)m->nelem + 1, sizeof(real));
+  distribute_model(comm, m);
+  return PS_OK;
+}
+
+static void print_header(const model *m, const run_args *a, int nranks, int nthreads)
+{
+  gidx cnt[ELEM_NTYPES];
+  model_type_counts(m, cnt);
+  printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
+  printf("  ranks x threads: %d x %d   balance: %s\n", nranks, nthreads, a->balance);
+  printf("  model: %lld nodes, %lld elements (M3D3 %lld, M3D4 %lld, M3D9 %lld, T3D2 %lld, MASS %lld), %lld equations, %d step%s\n",
+         (long long)m->nnode, (long long)m->nelem, (long long)cnt[0], (long long)cnt[1], (long long)cnt[2],
+         (long long)cnt[3], (long long)cnt[4], 3 * (long long)m->nnode, m->nstep, m->nstep == 1 ? "" : "s");
+  fflush(stdout);
+}
+
+int run_command(int argc, char **argv)
+{
+  MPI_Comm comm = MPI_COMM_WORLD;
+  int rank = rank_of(), nranks;
+  MPI_Comm_size(comm, &nranks);
+  run_args a;
+  int st = parse_run(argc, argv, &a);
+  if (st) return st;
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  int nthreads = omp_get_max_threads();
+
+  timing_reset();
+  timing_start(PH_TOTAL);
+  timing_start(PH_SETUP);
+  model m;
+  st = read_and_share(comm, a.deck, &m);
+  if (st) { timing_stop(PH_SETUP); timing_stop(PH_TOTAL); return st; }
+  if (m.nelem < nranks) {
+    st = ps_error(PS_EINPUT, "%s: cannot split %lld elements over %d ranks (use at most %lld ranks)", a.deck,
+                  (long long)m.nelem, nranks, (long long)m.nelem);
+    model_destroy(&m);
+    return st;
+  }
+  balance_weights w;
+  balance_weights_default(&w);
+  if (a.weights || !strcmp(a.balance, "calibrated")) {
+    st = rank == 0 ? balance_weights_read(a.weights, &w) : PS_OK;
+    MPI_Bcast(&st, 1, MPI_INT, 0, comm);
+    if (st) { model_destroy(&m); return st; }
+    MPI_Bcast(&w, (int)sizeof w, MPI_BYTE, 0, comm);
+  }
+  int *part = ps_malloc((size_t)(m.nelem + 1) * sizeof *part);
+  int *owner = ps_malloc((size_t)(m.nnode + 1) * sizeof *owner);
+  if (rank == 0) {
+    st = balance_partition(&m, a.balance, nranks, &w, part);
+    if (!st) balance_node_owners(&m, part, nranks, owner);
+  }
+  MPI_Bcast(&st, 1, MPI_INT, 0, comm);
+  if (st) { free(part); free(owner); model_destroy(&m); return st; }
+  MPI_Bcast(part, (int)m.nelem, MPI_INT, 0, comm);
+  MPI_Bcast(owner, (int)m.nnode, MPI_INT, 0, comm);
+  double cost_me = 0, cost_all = 0;
+  for (gidx e = 0; e < m.nelem; e++) {
+    double c = balance_elem_cost(&m, &w, e);
+    cost_all += c;
+    if (part[e] == rank) cost_me += c;
+  }
+  timing_stop(PH_SETUP);
+
+  timing_start(PH_COMM_SETUP);
+  decomp *d = NULL;
+  st = decomp_create(comm, &m, part, owner, &d);
+  timing_stop(PH_COMM_SETUP);
+  free(part); free(owner);
+  if (st) { model_destroy(&m); return st; }
+  if (rank == 0 && !a.quiet) print_header(&m, &a, nranks, nthreads);
+
+  solver_opts_run so = {a.out, a.quiet, !a.quiet && isatty(STDERR_FILENO), a.precond,
+                        a.checkpoint_every, a.restart, 10};
+  solver_summary sum;
+  st = solver_run(comm, &m, d, &so, &sum);
+  char failmsg[4096] = "";
+  if (st) snprintf(failmsg, sizeof failmsg, "%s", ps_errmsg());
+  timing_stop(PH_TOTAL);
+
+  gidx cnt[ELEM_NTYPES];
+  model_type_counts(&m, cnt);
+  const char *pc = so.precond == PRECOND_AMG ? "amg" : "jacobi";
+  timing_info ti = {nranks, nthreads, a.bind, a.balance, pc, a.deck,
+                    (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
+                    {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
+                    m.nstep ? m.steps[0].dt : 0, sum.increments,
+                    cost_all > 0 ? cost_me / cost_all : -1};
+  timing_count(CNT_MESSAGES, (double)d->trace->messages);
+  timing_count(CNT_BYTES, (double)d->trace->bytes);
+  int tr = timing_report(&ti, (rank == 0 && !a.quiet) ? stdout : NULL, a.timing_json);
+  if (rank == 0 && !a.quiet) {
+    double tot = timing_wall(PH_TOTAL);
+    printf("verification: %lld increments, %lld Newton iterations, %lld GMRES iterations, %lld cut-backs, last relative residual %.3e\n",
+           sum.increments, sum.newton, sum.gmres, sum.cutbacks, sum.final_residual);
+    printf("figure of merit: %.4g element evaluations per second (rank 0 wall)\n",
+           tot > 0 ? sum.elem_evals * nranks / tot : 0.0);
+  }
+  decomp_destroy(&d);
+  model_destroy(&m);
+  if (st) { ps_error(st, "%s", failmsg); return st; }
+  return tr;
+}
+
