@@ -60,4 +60,30 @@ int balance_quality_compute(const model *m, const int *part, int nparts,
                             const balance_weights *w, balance_quality *q);
 void balance_quality_destroy(balance_quality *q);
 
+/* Lower bound on cost_imbalance that any partition into nparts can reach with these
+ * elements: some part must hold ceil(count/nparts) elements of each cost class. */
+double balance_cost_bound(const model *m, const balance_weights *w, int nparts);
+
+/* `parasol partition`: for every strategy in `strategies` ("all" or "a,b,c") and every part
+ * count parts[0..nparts_list), partition, measure and print one row. csv = 0: a table with
+ * a header on the model and cost model, notes (fallbacks, skipped strategies) below it, and
+ * the per-rank table when exactly one strategy and one part count are given. csv = 1: the
+ * header line
+ *   strategy,parts,cost_imbalance,count_imbalance,node_imbalance,edge_cut,max_neighbors,
+ *   bytes_per_exchange,weighted_edge_cut,cost_bound,max_rank,max_M3D3,max_M3D4,max_M3D9,
+ *   max_T3D2,max_MASS,max_owned,max_ghost,total_ghost,seconds,note
+ * then one row per (strategy, parts); skipped rows are said on stderr. Costs are predicted
+ * with w (NULL: built-in defaults). Returns 0, or PS_EINPUT (unknown strategy, bad list). */
+int balance_report(const model *m, const int *parts, int nparts_list, const char *strategies,
+                   int csv, const balance_weights *w, FILE *out);
+/* Per-rank table of one partition: counts per type, predicted cost and share, owned and
+ * ghost nodes, neighbours (for `parasol run`'s header and the report above). */
+void balance_report_ranks(const model *m, const int *part, int nparts,
+                          const balance_weights *w, FILE *out);
+
+/* `parasol calibrate`: time each kernel (membrane force + tangent for M3D3/M3D4/M3D9, with
+ * and without wrinkling, cable, mass) on a deformed element for about `seconds` in all, and
+ * fill w (source "calibrated on HOST"). Write it with balance_weights_write(path or NULL). */
+int balance_calibrate(balance_weights *w, double seconds);
+
 #endif

@@ -1,0 +1,59 @@
+/* t107_report_csv: `parasol partition --csv` output: the header starts with exactly the
+ * columns the experiments read, one row per (strategy, parts), every row has as many fields
+ * as the header, and the figures in a row agree with balance_quality_compute. Unknown
+ * strategies are refused with the list of known ones; the table mode runs. */
+#include "t100_synth.h"
+
+int main(void)
+{
+  model m;
+  synth_g12(&m);
+  balance_weights w;
+  balance_weights_default(&w);
+  int parts[] = {2, 8, 32};
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  SYNTH_ASSERT(balance_report(&m, parts, 3, "block,weighted,multi", 1, &w, f) == 0, "%s", ps_errmsg());
+  fclose(f);
+  const char *want = "strategy,parts,cost_imbalance,count_imbalance,node_imbalance,edge_cut,"
+                     "max_neighbors,bytes_per_exchange";
+  SYNTH_ASSERT(strncmp(buf, want, strlen(want)) == 0 && (buf[strlen(want)] == ',' ||
+               buf[strlen(want)] == '\n'), "CSV header: %.200s", buf);
+  int nlines = 0, hfields = 0;
+  char *save, *line = strtok_r(buf, "\n", &save);
+  int *part = malloc((size_t)m.nelem * sizeof *part);
+  while (line) {
+    int fields = 1, inq = 0;
+    for (char *c = line; *c; c++) { if (*c == '"') inq = !inq; else if (*c == ',' && !inq) fields++; }
+    if (nlines == 0) hfields = fields;
+    else {
+      SYNTH_ASSERT(fields == hfields, "row %d has %d fields, header %d: %s", nlines, fields, hfields, line);
+      char strat[32];
+      int P, nb;
+      double ci, ki, ni;
+      long long cut, bytes;
+      SYNTH_ASSERT(sscanf(line, "%31[^,],%d,%lf,%lf,%lf,%lld,%d,%lld", strat, &P, &ci, &ki, &ni, &cut, &nb,
+                          &bytes) == 8, "cannot parse row: %s", line);
+      SYNTH_ASSERT(balance_partition(&m, strat, P, &w, part) == 0, "%s", ps_errmsg());
+      balance_quality q;
+      SYNTH_ASSERT(balance_quality_compute(&m, part, P, &w, &q) == 0, "%s", ps_errmsg());
+      SYNTH_ASSERT(fabs(ci - q.cost_imbalance) < 1e-5 && fabs(ki - q.count_imbalance) < 1e-5 &&
+                   fabs(ni - q.node_imbalance) < 1e-5 && cut == q.edge_cut && nb == q.max_neighbors &&
+                   bytes == q.bytes_per_exchange, "row disagrees with quality: %s", line);
+      balance_quality_destroy(&q);
+    }
+    nlines++;
+    line = strtok_r(NULL, "\n", &save);
+  }
+  SYNTH_ASSERT(nlines == 1 + 3 * 3, "%d lines, want 10", nlines);
+  free(buf); free(part);
+  f = fopen("/dev/null", "w");
+  SYNTH_ASSERT(balance_report(&m, parts, 3, "bogus", 1, &w, f) == PS_EINPUT &&
+               strstr(ps_errmsg(), "unknown strategy 'bogus'"), "bogus: %s", ps_errmsg());
+  SYNTH_ASSERT(balance_report(&m, parts, 1, "weighted", 0, &w, f) == 0, "table: %s", ps_errmsg());
+  SYNTH_ASSERT(balance_report(&m, parts, 3, "all", 0, &w, f) == 0, "table all: %s", ps_errmsg());
+  fclose(f);
+  model_destroy(&m);
+  return 0;
+}
