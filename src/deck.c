@@ -11,6 +11,7 @@
  */
 #include "deck.h"
 #include "error.h"
+#include "../kernels/kernel.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -26,19 +27,9 @@
 #define DECK_MAX_LINE 65536          /* characters per line, newline excluded */
 #define DECK_MAX_BYTES ((size_t)INT_MAX) /* line numbers are int */
 
-/* ---- element types: Abaqus names and node counts, in kernels/kernel.h's ELEM_* order ---- */
-static const struct { const char *name; int nnode, membrane; } deck_types[] = {
-  {"M3D3", 3, 1}, {"M3D4", 4, 1}, {"M3D9", 9, 1}, {"T3D2", 2, 0}, {"MASS", 1, 0},
-};
-enum { T_M3D3 = 0, T_M3D4, T_M3D9, T_T3D2, T_MASS, T_N };
-#define MAX_ELEM_NODES 9
-
-static int deck_type_from_name(const char *s)
-{
-  for (int t = 0; t < T_N; t++)
-    if (strcasecmp(s, deck_types[t].name) == 0) return t;
-  return -1;
-}
+/* ---- element types come from kernels/kernel.h (ELEM_*, kernel_nnode, kernel_name) ---- */
+#define MAX_ELEM_NODES KERN_MAX_NODES
+static int is_membrane(int t) { return t == ELEM_M3D3 || t == ELEM_M3D4 || t == ELEM_M3D9; }
 
 /* ---- keywords ---- */
 enum {
@@ -395,14 +386,14 @@ static real dist2(const real *a, const real *b)
 static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
 {
   const real *X = d->m->X;
-  int nn = deck_types[type].nnode;
+  int nn = kernel_nnode(type);
   for (int a = 0; a < nn; a++)
     for (int b = a + 1; b < nn; b++)
       if (nd[a] == nd[b])
         return ERR("element %lld uses node %lld twice (positions %d and %d); an element needs distinct nodes",
                    (long long)id, (long long)d->m->node_id[nd[a]], a + 1, b + 1);
-  if (type == T_MASS) return 0;
-  if (type == T_T3D2) {
+  if (type == ELEM_MASS) return 0;
+  if (type == ELEM_T3D2) {
     const real *p = X + 3 * nd[0], *q = X + 3 * nd[1];
     real L = sqrt(dist2(p, q));
     real scale = sqrt(dist2(p, (real[3]){0, 0, 0})) + sqrt(dist2(q, (real[3]){0, 0, 0}));
@@ -421,11 +412,11 @@ static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
                    (long long)id, (long long)d->m->node_id[nd[a]], (long long)d->m->node_id[nd[b]]);
   /* area vector: triangle (x2-x1)x(x3-x1); quadrilateral (x3-x1)x(x4-x2), both = 2 area */
   const real *p0 = X + 3 * nd[0], *p1 = X + 3 * nd[1], *p2 = X + 3 * nd[2];
-  const real *p3 = type == T_M3D3 ? p0 : X + 3 * nd[3];
+  const real *p3 = type == ELEM_M3D3 ? p0 : X + 3 * nd[3];
   real u[3], v[3];
   for (int i = 0; i < 3; i++) {
-    u[i] = type == T_M3D3 ? p1[i] - p0[i] : p2[i] - p0[i];
-    v[i] = type == T_M3D3 ? p2[i] - p0[i] : p3[i] - p1[i];
+    u[i] = type == ELEM_M3D3 ? p1[i] - p0[i] : p2[i] - p0[i];
+    v[i] = type == ELEM_M3D3 ? p2[i] - p0[i] : p3[i] - p1[i];
   }
   real c0 = u[1] * v[2] - u[2] * v[1], c1 = u[2] * v[0] - u[0] * v[2], c2 = u[0] * v[1] - u[1] * v[0];
   if (sqrt(c0 * c0 + c1 * c1 + c2 * c2) <= 1e-10 * size2)
@@ -471,7 +462,7 @@ static int data_node(deck *d)
 static int element_finish(deck *d)
 {
   model *m = d->m;
-  int nn = deck_types[d->etype].nnode;
+  int nn = kernel_nnode(d->etype);
   gidx id = d->pend[0], nd[MAX_ELEM_NODES];
   for (int a = 0; a < nn; a++) nd[a] = d->pend[1 + a];
   d->npend = 0;
@@ -500,12 +491,12 @@ static int element_finish(deck *d)
 
 static int data_element(deck *d)
 {
-  int nn = deck_types[d->etype].nnode;
+  int nn = kernel_nnode(d->etype);
   if (d->npend == 0) d->pend_line = d->line;
   for (int f = 0; f < d->nfield; f++) {
     if (d->npend == 1 + nn)
       return ERR("element %lld of TYPE=%s has more than %d nodes", (long long)d->pend[0],
-                 deck_types[d->etype].name, nn);
+                 kernel_name(d->etype), nn);
     if (d->npend == 0) CALL(parse_id(d, d->field[f], "element id", &d->pend[0]));
     else {
       char what[64];
@@ -522,7 +513,7 @@ static int data_element(deck *d)
   if (d->npend == 1 + nn) return element_finish(d);
   if (d->trailing_comma) return 0; /* continued on the next line (Abaqus long element lines) */
   return ERR("element %lld of TYPE=%s needs %d nodes, got %d (end the line with ',' to continue it)",
-             (long long)d->pend[0], deck_types[d->etype].name, nn, d->npend - 1);
+             (long long)d->pend[0], kernel_name(d->etype), nn, d->npend - 1);
 }
 
 static void set_add_marked(deck *d, set *s, gidx idx)
@@ -713,12 +704,12 @@ static int data_dload(deck *d)
   const set *s = &m->elsets[L.elset];
   for (gidx i = 0; i < s->n; i++) {
     int t = m->etype[s->idx[i]];
-    if (L.kind == DLOAD_P && !deck_types[t].membrane)
+    if (L.kind == DLOAD_P && !is_membrane(t))
       return ERR("*DLOAD P on element %lld of type %s: pressure acts on membranes (M3D3, M3D4, M3D9) only",
-                 (long long)m->elem_id[s->idx[i]], deck_types[t].name);
-    if (L.kind == DLOAD_DRAG && t != T_T3D2)
+                 (long long)m->elem_id[s->idx[i]], kernel_name(t));
+    if (L.kind == DLOAD_DRAG && t != ELEM_T3D2)
       return ERR("*DLOAD DRAG on element %lld of type %s: drag acts on T3D2 cables only",
-                 (long long)m->elem_id[s->idx[i]], deck_types[t].name);
+                 (long long)m->elem_id[s->idx[i]], kernel_name(t));
   }
   step *st = cur_step(d);
   PUSH(st->dloads, st->ndload);
@@ -827,7 +818,7 @@ static int block_end(deck *d)
   case K_ELEMENT:
     if (d->npend)
       return derr(d, d->pend_line, "element %lld of TYPE=%s needs %d nodes, got %d: the line ends with ',' but no continuation line follows",
-                  (long long)d->pend[0], deck_types[d->etype].name, deck_types[d->etype].nnode, d->npend - 1);
+                  (long long)d->pend[0], kernel_name(d->etype), kernel_nnode(d->etype), d->npend - 1);
     if (d->elset >= 0 && m->elsets[d->elset].n == 0)
       return derr(d, kl, "element set '%s' is empty: this *ELEMENT block has no data lines", m->elsets[d->elset].name);
     break;
@@ -888,11 +879,11 @@ static int model_finish(deck *d)
     for (gidx i = 0; i < es->n; i++) {
       gidx e = es->idx[i];
       int t = m->etype[e];
-      int ok = s->kind == SEC_MEMBRANE ? deck_types[t].membrane : s->kind == SEC_SOLID ? t == T_T3D2 : t == T_MASS;
+      int ok = s->kind == SEC_MEMBRANE ? is_membrane(t) : s->kind == SEC_SOLID ? t == ELEM_T3D2 : t == ELEM_MASS;
       if (!ok)
         return derr(d, line, "%s covers element %lld of type %s; use %s for it", secname[s->kind],
-                    (long long)m->elem_id[e], deck_types[t].name,
-                    deck_types[t].membrane ? "*MEMBRANE SECTION" : t == T_T3D2 ? "*SOLID SECTION" : "*MASS");
+                    (long long)m->elem_id[e], kernel_name(t),
+                    is_membrane(t) ? "*MEMBRANE SECTION" : t == ELEM_T3D2 ? "*SOLID SECTION" : "*MASS");
       if (m->esec[e] >= 0)
         return derr(d, line, "element %lld is already covered by the section at line %d; each element needs exactly one section",
                     (long long)m->elem_id[e], m->secs[m->esec[e]].line);
@@ -903,16 +894,16 @@ static int model_finish(deck *d)
     if (m->esec[e] < 0) {
       int t = m->etype[e];
       return derr(d, d->elem_line[e], "element %lld (TYPE=%s) has no section: put it in an element set that a %s names",
-                  (long long)m->elem_id[e], deck_types[t].name,
-                  deck_types[t].membrane ? "*MEMBRANE SECTION" : t == T_T3D2 ? "*SOLID SECTION" : "*MASS");
+                  (long long)m->elem_id[e], kernel_name(t),
+                  is_membrane(t) ? "*MEMBRANE SECTION" : t == ELEM_T3D2 ? "*SOLID SECTION" : "*MASS");
     }
   for (int k = 0; k < d->nic; k++) {
     const set *es = &m->elsets[d->ics[k].elset];
     for (gidx i = 0; i < es->n; i++) {
       gidx e = es->idx[i];
-      if (!deck_types[m->etype[e]].membrane)
+      if (!is_membrane(m->etype[e]))
         return derr(d, d->ics[k].line, "TYPE=STRESS applies to membranes only; element %lld is %s",
-                    (long long)m->elem_id[e], deck_types[m->etype[e]].name);
+                    (long long)m->elem_id[e], kernel_name(m->etype[e]));
       m->sigma0[e] = d->ics[k].sigma;
     }
   }
@@ -1050,7 +1041,7 @@ static int kw_begin(deck *d)
     break;
   case K_ELEMENT:
     CALL(param_need(d, "TYPE", &v));
-    if ((d->etype = deck_type_from_name(v)) < 0)
+    if ((d->etype = kernel_type_from_name(v)) < 0)
       return ERR("element TYPE=%.40s is unknown; use M3D3, M3D4, M3D9, T3D2 or MASS", v);
     d->elset = -1; d->npend = 0;
     if ((v = param_get(d, "ELSET"))) { CALL(check_name(d, v, "element set name")); d->elset = set_find_or_create(d, 1, v, &created); }
