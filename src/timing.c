@@ -38,6 +38,7 @@
 
 #define TIMING_STACK 64
 #define TIMING_MAX_THREADS 1024
+#define TIMING_RANK_ROWS 64     /* per-rank rows printed in full up to this many ranks */
 
 typedef struct {
   double wall, cpu;        /* accumulated, outermost calls only */
@@ -339,9 +340,21 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
   if (have_thr) fprintf(out, " %9s", "thr imbal");
   if (have_pred) fprintf(out, " %9s %9s %8s", "measured", "predicted", "error");
   fputc('\n', out);
+  /* many ranks: show rank 0 and the ranks with the least and the most element CPU */
   double worst = 0;
+  int rmin = 0, rmax = 0;
   for (int r = 0; r < P; r++) {
     const double *g = R->g + r * G_N;
+    if (g[G_MAT] < R->g[rmin * G_N + G_MAT]) rmin = r;
+    if (g[G_MAT] > R->g[rmax * G_N + G_MAT]) rmax = r;
+    if (g[G_PRED] > 0 && mat_sum > 0) {
+      double err = 100 * (g[G_MAT] / mat_sum - g[G_PRED]) / g[G_PRED];
+      if (fabs(err) > worst) worst = fabs(err);
+    }
+  }
+  for (int r = 0; r < P; r++) {
+    const double *g = R->g + r * G_N;
+    if (P > TIMING_RANK_ROWS && r != 0 && r != rmin && r != rmax) continue;
     fprintf(out, "                  %5d %10.4f %10.4f %10.4f %10.4f", r, g[G_MAT], g[G_GMRES],
             g[G_TOTAL], g[G_WAIT]);
     if (have_thr) {
@@ -353,7 +366,6 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
       fprintf(out, " %8.2f%%", 100 * meas);
       if (g[G_PRED] > 0) {
         double err = 100 * (meas - g[G_PRED]) / g[G_PRED];
-        if (fabs(err) > worst) worst = fabs(err);
         fprintf(out, " %8.2f%% %+7.1f%%", 100 * g[G_PRED], err);
       } else if (g[G_PRED] == 0) {
         fprintf(out, " %8.2f%% %8s", 0.0, "-");
@@ -363,6 +375,8 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
     }
     fputc('\n', out);
   }
+  if (P > TIMING_RANK_ROWS)
+    fprintf(out, "(%d ranks: rank 0 and the ranks with the least and most Matrices CPU shown; all in the JSON)\n", P);
   if (have_thr) fprintf(out, "thr imbal = max/avg of per-thread CPU in the element phase.\n");
   if (have_pred)
     fprintf(out, "measured = rank's share of Matrices CPU; predicted = balance cost model; worst |error| %.1f%%\n", worst);
