@@ -1,7 +1,9 @@
 /* main.c: the command line — parasol run | gen | partition | calibrate (DESIGN §9).
  * Exit codes: 0 success, 1 bad input (deck, option, unwritable output), 2 numerical
  * failure (with the step and the reason). */
+#include "deck.h"
 #include "error.h"
+#include "model.h"
 #include "run.h"
 #include "types.h"
 #include "scenes/scenes.h"
@@ -32,6 +34,67 @@ static int cmd_gen(int argc, char **argv)
   return scene_generate(argv[0], argc - 1, argv + 1, stdout);
 }
 
+/* `parasol partition DECK --parts LIST --strategy NAME|all [--csv] [--weights FILE]` */
+static int cmd_partition(int argc, char **argv)
+{
+  const char *deck = NULL, *strategies = "all", *weights = NULL, *plist = NULL;
+  int csv = 0;
+  for (int i = 0; i < argc; i++) {
+    const char *o = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(o, "--parts") && v) { plist = v; i++; }
+    else if (!strcmp(o, "--strategy") && v) { strategies = v; i++; }
+    else if (!strcmp(o, "--weights") && v) { weights = v; i++; }
+    else if (!strcmp(o, "--csv")) csv = 1;
+    else if (o[0] == '-') return ps_error(PS_EINPUT, "partition: unknown option or missing value '%s'", o);
+    else if (!deck) deck = o;
+    else return ps_error(PS_EINPUT, "partition: more than one deck given");
+  }
+  if (!deck) return ps_error(PS_EINPUT, "partition needs a deck file");
+  if (!plist) return ps_error(PS_EINPUT, "partition needs --parts LIST (e.g. 2,4,8)");
+  int parts[256], np = 0;
+  for (const char *p = plist; *p;) {
+    char *end;
+    long x = strtol(p, &end, 10);
+    if (end == p || x < 1 || x > 1000000 || (*end && *end != ',') || np == 256)
+      return ps_error(PS_EINPUT, "partition: --parts wants a comma-separated list of positive integers, got '%s'", plist);
+    parts[np++] = (int)x;
+    p = *end ? end + 1 : end;
+  }
+  if (rank_of() != 0) return PS_OK;
+  model m;
+  CALL(deck_read(deck, &m));
+  balance_weights w;
+  balance_weights_default(&w);
+  int st = weights ? balance_weights_read(weights, &w) : PS_OK;
+  if (!st) st = balance_report(&m, parts, np, strategies, csv, &w, stdout);
+  model_destroy(&m);
+  return st;
+}
+
+/* `parasol calibrate [--out FILE] [--seconds S]` */
+static int cmd_calibrate(int argc, char **argv)
+{
+  const char *out = NULL;
+  double seconds = 2.0;
+  for (int i = 0; i < argc; i++) {
+    if (!strcmp(argv[i], "--out") && i + 1 < argc) out = argv[++i];
+    else if (!strcmp(argv[i], "--seconds") && i + 1 < argc) {
+      char *end;
+      seconds = strtod(argv[++i], &end);
+      if (*end || !(seconds > 0 && seconds < 3600)) return ps_error(PS_EINPUT, "calibrate: --seconds wants a number in (0, 3600)");
+    } else return ps_error(PS_EINPUT, "calibrate: unknown option or missing value '%s'", argv[i]);
+  }
+  if (rank_of() != 0) return PS_OK;
+  balance_weights w;
+  CALL(balance_calibrate(&w, seconds));
+  CALL(balance_weights_write(out, &w));
+  printf("calibrated element costs (ns per force+tangent evaluation), written to %s\n",
+         out ? out : "~/.cache/parasol/weights");
+  for (int t = 0; t < ELEM_NTYPES; t++) printf("  %-6s %10.1f\n", kernel_name(t), w.cost[t]);
+  for (int t = 0; t < 3; t++) printf("  %-6s %10.1f (wrinkling)\n", kernel_name(t), w.cost_wrinkle[t]);
+  return PS_OK;
+}
+
 int main(int argc, char **argv)
 {
   int provided;
@@ -45,6 +108,10 @@ int main(int argc, char **argv)
     if (rank == 0) printf("parasol %s\n", PARASOL_VERSION);
   } else if (!strcmp(argv[1], "run")) {
     st = run_command(argc - 2, argv + 2);
+  } else if (!strcmp(argv[1], "partition")) {
+    st = cmd_partition(argc - 2, argv + 2);
+  } else if (!strcmp(argv[1], "calibrate")) {
+    st = cmd_calibrate(argc - 2, argv + 2);
   } else if (!strcmp(argv[1], "gen")) {
     st = cmd_gen(argc - 2, argv + 2);
   } else {

@@ -8,6 +8,7 @@
 #include "model.h"
 #include "solver.h"
 #include "timing.h"
+#include "topo.h"
 #include "../balance/balance.h"
 
 #include <mpi.h>
@@ -82,12 +83,16 @@ static int read_and_share(MPI_Comm comm, const char *path, model *m)
   return PS_OK;
 }
 
-static void print_header(const model *m, const run_args *a, int nranks, int nthreads)
+static void print_header(const model *m, const run_args *a, int nranks, int nthreads, const char *topoline,
+                         const char *warn, const char *bindnote)
 {
   gidx cnt[ELEM_NTYPES];
   model_type_counts(m, cnt);
   printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
   printf("  ranks x threads: %d x %d   balance: %s\n", nranks, nthreads, a->balance);
+  printf("  %s\n", topoline);
+  if (bindnote[0]) printf("  %s\n", bindnote);
+  if (warn && warn[0]) printf("  warning: %s\n", warn);
   printf("  model: %lld nodes, %lld elements (M3D3 %lld, M3D4 %lld, M3D9 %lld, T3D2 %lld, MASS %lld), %lld equations, %d step%s\n",
          (long long)m->nnode, (long long)m->nelem, (long long)cnt[0], (long long)cnt[1], (long long)cnt[2],
          (long long)cnt[3], (long long)cnt[4], 3 * (long long)m->nnode, m->nstep, m->nstep == 1 ? "" : "s");
@@ -102,8 +107,18 @@ int run_command(int argc, char **argv)
   run_args a;
   int st = parse_run(argc, argv, &a);
   if (st) return st;
-  if (a.threads > 0) omp_set_num_threads(a.threads);
-  int nthreads = omp_get_max_threads();
+  topo *tp = NULL;
+  if (topo_create(&tp, NULL) != PS_OK) tp = NULL;   /* no topology: carry on unbound */
+  int nthreads = a.threads > 0 ? a.threads : (tp ? topo_default_threads(tp) : 1);
+  omp_set_num_threads(nthreads);
+  char topoline[512] = "topology: unavailable", warn[512] = "", bindnote[512] = "";
+  int bound = 0;
+  if (tp) {
+    if (a.bind) bound = topo_bind_threads(tp, nthreads, bindnote, sizeof bindnote) > 0;
+    topo_summary(tp, nranks, nthreads, bound, topoline, sizeof topoline);
+    topo_warning(tp, nranks, nthreads, warn, sizeof warn);
+    topo_destroy(&tp);
+  }
 
   timing_reset();
   timing_start(PH_TOTAL);
@@ -149,7 +164,7 @@ int run_command(int argc, char **argv)
   timing_stop(PH_COMM_SETUP);
   free(part); free(owner);
   if (st) { model_destroy(&m); return st; }
-  if (rank == 0 && !a.quiet) print_header(&m, &a, nranks, nthreads);
+  if (rank == 0 && !a.quiet) print_header(&m, &a, nranks, nthreads, topoline, warn, bindnote);
 
   solver_opts_run so = {a.out, a.quiet, !a.quiet && isatty(STDERR_FILENO), a.precond,
                         a.checkpoint_every, a.restart, 10};
@@ -162,7 +177,7 @@ int run_command(int argc, char **argv)
   gidx cnt[ELEM_NTYPES];
   model_type_counts(&m, cnt);
   const char *pc = so.precond == PRECOND_AMG ? "amg" : "jacobi";
-  timing_info ti = {nranks, nthreads, a.bind, a.balance, pc, a.deck,
+  timing_info ti = {nranks, nthreads, bound, a.balance, pc, a.deck,
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
                     m.nstep ? m.steps[0].dt : 0, sum.increments,
