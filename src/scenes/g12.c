@@ -1,0 +1,190 @@
+/* g12.c: a G12-like round parachute (the study's §IV.C): canopy, reinforcement, lines, payload.
+ *
+ * Flat circular canopy (radius 9.75 m, vent radius 0.5 m) of 64 gores, each `across` x `radial`
+ * M3D9 (default 2 x 17: 2176 membranes); radial reinforcement cords along the 64 seams and a skirt
+ * band (T3D2, two per element edge), 64 suspension lines of 15.61 m (10 T3D2 each) from the seam
+ * ends at the skirt to the confluence point; the 9785.6 N payload as 9 MASS elements at the
+ * confluence node. Deck order: membranes, then cables, then masses (as the study, so `block`
+ * reproduces its imbalance). Defaults give 2176 M3D9 / 3072 T3D2 / 9 MASS / 9537 nodes against
+ * the study's 2182 / 3037 / 9 / 9633.
+ * Set-up (docs/SCENES.md): the canopy starts flat at z = h = sqrt(15.61^2 - 9.75^2) above the
+ * confluence at the origin, lines straight and stress-free. Constant follower pressure 23.94 Pa
+ * (ramped over --ramp s) inflates it (+z; canopy normals -z, positive p acts against them), gravity
+ * along -z, linear drag on the lines. --hold 1 (default) holds the confluence as in a wind tunnel
+ * with the air moving up at --air-speed: steady state = inflated canopy at rest on taut lines.
+ * --hold 0 lets it fall: the line drag then stands in for the canopy drag the constant pressure
+ * lacks, and the steady state is a descent at v = (W - F_p)/(c L_lines).
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "../error.h"
+#include "scene_util.h"
+
+enum { G_GORES, G_ACROSS, G_RADIAL, G_LINESEG, G_RADIUS, G_VENT, G_LINELEN, G_THICK, G_E, G_NU,
+       G_RHO, G_AREA, G_PAYLOAD, G_G, G_PRESSURE, G_RAMP, G_HOLD, G_DRAG, G_AIR, G_DAMP,
+       G_STEPS, G_DT, G_ALPHA, G_OUTFREQ, G_PRINT, G_NOPT };
+
+static const scene_opt g12_opts[G_NOPT] = {
+    [G_GORES] = {"gores", OPT_INT, 64, 3, 100000, 0, 0, "", "gores (and suspension lines)", NULL},
+    [G_ACROSS] = {"across", OPT_INT, 2, 1, 1000, 0, 0, "", "M3D9 across one gore", NULL},
+    [G_RADIAL] = {"radial", OPT_INT, 17, 1, 100000, 0, 0, "", "M3D9 from vent to skirt", NULL},
+    [G_LINESEG] = {"line-elements", OPT_INT, 10, 1, 100000, 0, 0, "", "T3D2 per suspension line", NULL},
+    [G_RADIUS] = {"radius", OPT_REAL, 9.7536, 0, HUGE_VAL, 1, 0, "m", "flat canopy radius (32 ft)", NULL},
+    [G_VENT] = {"vent", OPT_REAL, 0.5, 0, HUGE_VAL, 1, 0, "m", "vent radius (< radius)", NULL},
+    [G_LINELEN] = {"line-length", OPT_REAL, 15.60576, 0, HUGE_VAL, 1, 0, "m", "suspension line length (51.2 ft; > radius)", NULL},
+    [G_THICK] = {"thickness", OPT_REAL, 3.048e-4, 0, HUGE_VAL, 1, 0, "m", "fabric thickness (0.001 ft)", NULL},
+    [G_E] = {"E", OPT_REAL, 4.32e6 * SCENE_PSF, 0, HUGE_VAL, 1, 0, "Pa", "Young's modulus, fabric and cords", NULL},
+    [G_NU] = {"nu", OPT_REAL, 0.3, -1, 0.5, 1, 0, "", "Poisson ratio", NULL},
+    [G_RHO] = {"density", OPT_REAL, 0.6 * SCENE_PCF, 0, HUGE_VAL, 1, 0, "kg/m^3", "mass density, all materials (0.6 lbm/ft^3)", NULL},
+    [G_AREA] = {"line-area", OPT_REAL, 5e-4 * SCENE_FT * SCENE_FT, 0, HUGE_VAL, 1, 0, "m^2", "cord and line cross-section (0.0005 ft^2)", NULL},
+    [G_PAYLOAD] = {"payload", OPT_REAL, 9785.6, 0, HUGE_VAL, 0, 0, "N", "payload weight (9 MASS elements)", NULL},
+    [G_G] = {"g", OPT_REAL, 9.81, 0, HUGE_VAL, 1, 0, "m/s^2", "gravity, along -z", NULL},
+    [G_PRESSURE] = {"pressure", OPT_REAL, 0.5 * SCENE_PSF, 0, HUGE_VAL, 0, 0, "Pa", "canopy pressure (0.5 lbf/ft^2)", NULL},
+    [G_RAMP] = {"ramp", OPT_REAL, 0.5, 0, HUGE_VAL, 0, 0, "s", "pressure ramp time (0: at once)", NULL},
+    [G_HOLD] = {"hold", OPT_INT, 1, 0, 1, 0, 0, "", "1: confluence held (wind tunnel), 0: free descent", NULL},
+    [G_DRAG] = {"drag", OPT_REAL, NAN, 0, HUGE_VAL, 0, 0, "N s/m^2", "line drag per length c (auto: hold 0.05, descent 1)", NULL},
+    [G_AIR] = {"air-speed", OPT_REAL, NAN, -HUGE_VAL, HUGE_VAL, 0, 0, "m/s", "upward air speed (auto: hold 8.5, descent 0)", NULL},
+    [G_DAMP] = {"damping", OPT_REAL, 2, 0, HUGE_VAL, 0, 0, "1/s", "mass-proportional damping of fabric and cords", NULL},
+    [G_STEPS] = {"steps", OPT_INT, 6000, 1, 1e9, 0, 0, "", "time steps", NULL},
+    [G_DT] = {"dt", OPT_REAL, 1e-3, 0, HUGE_VAL, 1, 0, "s", "time increment", NULL},
+    [G_ALPHA] = {"alpha", OPT_REAL, -0.1, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha", NULL},
+    [G_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
+    [G_PRINT] = {"print", OPT_INT, 100, 0, 1e9, 0, 0, "", "history of nset MONITOR every n steps (0: none)", NULL},
+};
+
+static int g12_write(const double *v, FILE *out)
+{
+  const int G = (int)v[G_GORES], nc = (int)v[G_ACROSS], nr = (int)v[G_RADIAL], nl = (int)v[G_LINESEG];
+  const double R = v[G_RADIUS], rv = v[G_VENT], Ll = v[G_LINELEN];
+  char b[4][32];
+  if (!(rv < R))
+    return ps_error(PS_EINPUT, "gen g12: --vent must be < --radius, got vent %s and radius %s",
+                    scene_fmt(b[0], rv), scene_fmt(b[1], R));
+  if (!(Ll > R))
+    return ps_error(PS_EINPUT, "gen g12: --line-length must be > --radius, got %s and %s",
+                    scene_fmt(b[0], Ll), scene_fmt(b[1], R));
+  const int hold = (int)v[G_HOLD];
+  const double drag = isnan(v[G_DRAG]) ? (hold ? 0.05 : 1.0) : v[G_DRAG];
+  const double air = isnan(v[G_AIR]) ? (hold ? 8.5 : 0.0) : v[G_AIR];
+  const gidx C = (gidx)G * 2 * nc, K = 2 * (gidx)nr;  /* canopy grid: C around, K+1 radial */
+  const gidx ncan = C * (K + 1), nlin = (gidx)G * (nl - 1), conf = ncan + nlin + 1;
+  const gidx nmem = (gidx)G * nc * nr, nrad = (gidx)G * K, nskirt = C, nline = (gidx)G * nl;
+  const gidx ncab = nrad + nskirt + nline;
+  const double h = sqrt(Ll * Ll - R * R);
+  const double Wc = v[G_RHO] * v[G_THICK] * SCENE_PI * (R * R - rv * rv) * v[G_G];
+
+  fprintf(out, "*HEADING\nparasol gen g12: G12-like round parachute, %d gores, canopy radius %s m, lines %s m\n",
+          G, scene_fmt(b[0], R), scene_fmt(b[1], Ll));
+  fprintf(out, "** counts: %lld M3D9 membranes, %lld T3D2 cables (%lld radial, %lld skirt, %lld line), 9 MASS,\n"
+               "** %lld nodes, %lld equations (study: 2182 M3D9, 3037 T3D2, 9 MASS, 9633 nodes, 28899 equations)\n",
+          (long long)nmem, (long long)ncab, (long long)nrad, (long long)nskirt, (long long)nline,
+          (long long)conf, 3 * (long long)conf);
+  fprintf(out, "** Deck order: membranes, cables, masses. Canopy flat at z = %s m, confluence at the origin;\n"
+               "** canopy normals -z, so the positive pressure pushes it up (+z). Gravity along -z.\n",
+          scene_fmt(b[0], h));
+  if (hold)
+    fprintf(out, "** Wind tunnel: confluence held, air moving +z at %s m/s past the lines (drag c = %s N s/m^2).\n"
+                 "** Steady state: inflated canopy at rest on taut lines; the confluence reaction balances\n"
+                 "** the pressure resultant + line drag - weight (payload mass sits on the held node).\n",
+            scene_fmt(b[0], air), scene_fmt(b[1], drag));
+  else
+    fprintf(out, "** Free descent in still air: line drag c = %s N s/m^2 stands in for the canopy drag; steady\n"
+                 "** state is a descent at v = (W - F_p)/(c * %s m of line), F_p the pressure resultant.\n",
+            scene_fmt(b[0], drag), scene_fmt(b[1], G * Ll));
+  fprintf(out, "** fabric weight %s N, payload %s N\n", scene_fmt(b[0], Wc), scene_fmt(b[1], v[G_PAYLOAD]));
+
+  fprintf(out, "*NODE, NSET=ALL\n");
+  for (gidx k = 0; k <= K; k++) {
+    double r = k == K ? R : rv + (R - rv) * (double)k / (double)K;
+    for (gidx c = 0; c < C; c++) {
+      double th = 2 * SCENE_PI * (double)c / (double)C;
+      scene_write_node(out, 1 + k * C + c, r * cos(th), r * sin(th), h);
+    }
+  }
+  for (int g = 0; g < G; g++) {
+    double th = 2 * SCENE_PI * g / G, x = R * cos(th), y = R * sin(th);
+    for (int s = 1; s < nl; s++) {
+      double f = 1 - (double)s / nl;
+      scene_write_node(out, ncan + (gidx)g * (nl - 1) + s, f * x, f * y, f * h);
+    }
+  }
+  scene_write_node(out, conf, 0, 0, 0);
+
+  gidx eid = 0;
+  fprintf(out, "*ELEMENT, TYPE=M3D9, ELSET=CANOPY\n");
+  for (gidx k = 0; k < K; k += 2)
+    for (gidx c = 0; c < C; c += 2) {
+#define GN(cc, kk) (1 + (kk) * C + ((cc) % C))
+      gidx e[9] = {GN(c, k), GN(c + 2, k), GN(c + 2, k + 2), GN(c, k + 2), GN(c + 1, k),
+                   GN(c + 2, k + 1), GN(c + 1, k + 2), GN(c, k + 1), GN(c + 1, k + 1)};
+      scene_write_elem(out, ++eid, e, 9);
+    }
+  fprintf(out, "*ELEMENT, TYPE=T3D2, ELSET=RADIALS\n");
+  for (int g = 0; g < G; g++)
+    for (gidx k = 0; k < K; k++) {
+      gidx e[2] = {GN((gidx)g * 2 * nc, k), GN((gidx)g * 2 * nc, k + 1)};
+      scene_write_elem(out, ++eid, e, 2);
+    }
+  fprintf(out, "*ELEMENT, TYPE=T3D2, ELSET=SKIRT\n");
+  for (gidx c = 0; c < C; c++) {
+    gidx e[2] = {GN(c, K), GN(c + 1, K)};
+    scene_write_elem(out, ++eid, e, 2);
+  }
+  fprintf(out, "*ELEMENT, TYPE=T3D2, ELSET=LINES\n");
+  for (int g = 0; g < G; g++) {
+    gidx prev = GN((gidx)g * 2 * nc, K);
+    for (int s = 1; s <= nl; s++) {
+      gidx next = s == nl ? conf : ncan + (gidx)g * (nl - 1) + s;
+      gidx e[2] = {prev, next};
+      scene_write_elem(out, ++eid, e, 2);
+      prev = next;
+    }
+  }
+#undef GN
+  fprintf(out, "*ELEMENT, TYPE=MASS, ELSET=PAYLOAD\n");
+  for (int i = 0; i < 9; i++) fprintf(out, "%lld, %lld\n", (long long)++eid, (long long)conf);
+
+  fprintf(out, "*NSET, NSET=CONFLUENCE\n%lld\n", (long long)conf);
+  fprintf(out, "*NSET, NSET=MONITOR\n1, %lld, %lld\n", (long long)(1 + K * C), (long long)conf);
+  fprintf(out, "*MATERIAL, NAME=FABRIC\n*ELASTIC\n%s, %s\n*DENSITY\n%s\n", scene_fmt(b[0], v[G_E]),
+          scene_fmt(b[1], v[G_NU]), scene_fmt(b[2], v[G_RHO]));
+  if (v[G_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[G_DAMP]));
+  fprintf(out, "*NO COMPRESSION\n");
+  fprintf(out, "*MATERIAL, NAME=CORD\n*ELASTIC\n%s, %s\n*DENSITY\n%s\n", scene_fmt(b[0], v[G_E]),
+          scene_fmt(b[1], v[G_NU]), scene_fmt(b[2], v[G_RHO]));
+  if (v[G_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[G_DAMP]));
+  fprintf(out, "*NO COMPRESSION\n");
+  fprintf(out, "*MEMBRANE SECTION, ELSET=CANOPY, MATERIAL=FABRIC\n%s\n", scene_fmt(b[0], v[G_THICK]));
+  const char *cab[3] = {"RADIALS", "SKIRT", "LINES"};
+  for (int i = 0; i < 3; i++)
+    fprintf(out, "*SOLID SECTION, ELSET=%s, MATERIAL=CORD\n%s\n", cab[i], scene_fmt(b[0], v[G_AREA]));
+  double mass = v[G_PAYLOAD] / v[G_G];
+  fprintf(out, "*MASS, ELSET=PAYLOAD\n%s\n", scene_fmt(b[0], mass / 9));
+  if (hold) fprintf(out, "*BOUNDARY\nCONFLUENCE, 1, 3\n");
+  const double T = v[G_STEPS] * v[G_DT];
+  if (v[G_RAMP] > 0) {
+    fprintf(out, "*AMPLITUDE, NAME=RAMP\n0, 0, %s, 1", scene_fmt(b[0], v[G_RAMP]));
+    if (T > v[G_RAMP]) fprintf(out, ", %s, 1", scene_fmt(b[1], T));
+    fputc('\n', out);
+  }
+  fprintf(out, "*STEP, NLGEOM\n*DYNAMIC, ALPHA=%s\n%s, %s\n", scene_fmt(b[0], v[G_ALPHA]),
+          scene_fmt(b[1], v[G_DT]), scene_fmt(b[2], T));
+  fprintf(out, "*DLOAD%s\nCANOPY, P, %s\n", v[G_RAMP] > 0 ? ", AMPLITUDE=RAMP" : "",
+          scene_fmt(b[0], v[G_PRESSURE]));
+  {
+    fprintf(out, "*DLOAD\n");
+    const char *all[5] = {"CANOPY", "RADIALS", "SKIRT", "LINES", "PAYLOAD"};
+    for (int i = 0; i < 5; i++) fprintf(out, "%s, GRAV, %s, 0, 0, -1\n", all[i], scene_fmt(b[0], v[G_G]));
+  }
+  if (drag > 0)
+    fprintf(out, "*DLOAD\nLINES, DRAG, %s, 0, 0, %s\n", scene_fmt(b[0], drag), scene_fmt(b[1], air));
+  if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
+  if (v[G_PRINT] > 0) fprintf(out, "*NODE PRINT, NSET=MONITOR, FREQUENCY=%d\nU\n", (int)v[G_PRINT]);
+  fprintf(out, "*END STEP\n");
+  return PS_OK;
+}
+
+const scene_def scene_g12_def = {
+    "g12", "G12-like round parachute: M3D9 canopy, T3D2 cords and lines, MASS payload (study 4.C)",
+    g12_opts, G_NOPT, g12_write};
