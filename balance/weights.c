@@ -9,18 +9,18 @@
 #include <strings.h>
 #include <sys/stat.h>
 
-/* THE table of built-in costs, ns per force + tangent evaluation of one element, until
- * `parasol calibrate` (balance/calibrate.c) measures this machine. Reasoning, per element:
- * the tangent of an n-node membrane costs ~ngp·(3n)² (B^T D B plus the geometric part), so
- * T3 : Q4 : Q9 ≈ 1·81 : 4·144 : 9·729 ≈ 1 : 7 : 80, minus fixed overhead that the small
- * elements pay relatively more of; wrinkling adds a principal-stress solve and a modified D
- * per Gauss point (~+30 %). A cable is a 6×6 outer product; a point mass does nearly
- * nothing. Replace these figures with measured ones (experiments/kernels/) when they exist. */
+/* THE table of built-in costs, ns per force + tangent evaluation of one element, used until
+ * `parasol calibrate` measures the machine at hand. Measured with balance_calibrate (fastest
+ * of 5 batches, thread CPU time) on the development machine: x86-64, mpicc -O2, kernels of
+ * commit f451878; two runs agreed within 1 %. The ratios are what matters: T3 : Q4 : Q9 ≈
+ * 1 : 4.4 : 24 (the tangent costs ~ngp·(3n)²), a cable ≈ Q9/225, a point mass ≈ nothing;
+ * wrinkling (*NO COMPRESSION) adds 6–20 % on a wrinkled state. Replace with the kernel
+ * micro-benchmark's figures (experiments/kernels/) when it exists. */
 static const double weights_builtin[ELEM_NTYPES] = {
-  [ELEM_M3D3] = 200.0, [ELEM_M3D4] = 900.0, [ELEM_M3D9] = 6000.0,
-  [ELEM_T3D2] = 60.0, [ELEM_MASS] = 10.0,
+  [ELEM_M3D3] = 340.0, [ELEM_M3D4] = 1480.0, [ELEM_M3D9] = 8120.0,
+  [ELEM_T3D2] = 36.0, [ELEM_MASS] = 11.0,
 };
-static const double weights_builtin_wrinkle[3] = { 260.0, 1200.0, 7800.0 };
+static const double weights_builtin_wrinkle[3] = { 410.0, 1570.0, 8650.0 };
 
 /* Names used in the weights file (kept here, not from the kernels, so reading weights never
  * links element code). */
