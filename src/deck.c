@@ -160,6 +160,7 @@ typedef struct {
   gidx pend[1 + MAX_ELEM_NODES]; int npend, pend_line; /* element line continued */
 
   idmap nodes, elems;
+  idmap elem_sets;          /* element index + 1 -> its internal set "@ID" */
   int *node_line, *elem_line;
   size_t eind_cap;
   unsigned char *mark; size_t nmark;
@@ -366,11 +367,16 @@ static int elset_of(deck *d, const char *s, int *out)
   CALL(parse_id(d, s, "element", &id));
   gidx e = idmap_get(&d->elems, id);
   if (e < 0) return ERR("element %lld is not defined: no *ELEMENT defines it", (long long)id);
-  char name[MODEL_NAME_LEN];
-  snprintf(name, sizeof name, "@%lld", (long long)id);
-  int created, k = set_find_or_create(d, 1, name, &created);
-  if (created) set_push(&d->m->elsets[k], e);
-  *out = k;
+  /* a hash from element to its internal set keeps element-by-element *DLOAD lines O(1) */
+  gidx k = idmap_get(&d->elem_sets, e + 1);
+  if (k < 0) {
+    char name[MODEL_NAME_LEN];
+    snprintf(name, sizeof name, "@%lld", (long long)id);
+    k = set_create(d, 1, name);
+    set_push(&d->m->elsets[k], e);
+    idmap_put(&d->elem_sets, e + 1, k);
+  }
+  *out = (int)k;
   return 0;
 }
 
@@ -1266,7 +1272,7 @@ int deck_read_buffer(const char *name, const char *buf, size_t len, model *m)
   m->eptr[0] = 0;
   int rc = deck_parse(&d, buf, len);
   free(d.buf); free(d.field);
-  idmap_free(&d.nodes); idmap_free(&d.elems);
+  idmap_free(&d.nodes); idmap_free(&d.elems); idmap_free(&d.elem_sets);
   free(d.node_line); free(d.elem_line); free(d.mark); free(d.secnames); free(d.ics);
   if (rc) model_destroy(m);
   return rc;

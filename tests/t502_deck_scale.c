@@ -1,4 +1,5 @@
-/* t502_deck_scale: a 10^5-element deck reads in well under a second (no O(n^2) lookups),
+/* t502_deck_scale: a 10^5-element deck (with a *DLOAD line per element) reads in well under a
+ * second (no O(n^2) lookups),
  * and the reader's smaller promises hold on decks built in memory: CRLF and a UTF-8 BOM,
  * lower case, trailing commas, a repeated boundary condition (the last value wins),
  * GENERATE over a huge id range, sets that grow over several blocks, the buffer's name in
@@ -33,7 +34,7 @@ static void put(sbuf *b, const char *fmt, ...)
 static double now(void)
 {
   struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t); /* CPU time: the shared machine may be loaded */
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
@@ -56,7 +57,10 @@ static void big_deck(void)
   put(&b, "*NSET, NSET=EDGE, GENERATE\n1000, %d, 7\n", 7 * nx + 1000);
   put(&b, "*MATERIAL, NAME=M\n*ELASTIC\n1e6, 0.3\n*DENSITY\n1\n"
           "*MEMBRANE SECTION, ELSET=SKIN, MATERIAL=M\n1e-3\n*BOUNDARY\nEDGE, 1, 3\n"
-          "*STEP\n*DYNAMIC\n1e-4, 1e-2\n*DLOAD\nSKIN, P, 1\n*END STEP\n");
+          "*STEP\n*DYNAMIC\n1e-4, 1e-2\n*DLOAD\nSKIN, P, 1\n");
+  /* element-by-element pressure, as some generators write it: must stay linear */
+  for (int e = 1; e <= nx * ny; e++) put(&b, "%d, P, 0.5\n", e);
+  put(&b, "*END STEP\n");
   model m;
   double t0 = now();
   int rc = deck_read_buffer("big.inp", b.p, b.n, &m);
@@ -68,12 +72,14 @@ static void big_deck(void)
   EXPECT(m.nbc == 3 * (nx + 1));
   EXPECT(model_elem_index(&m, 12345) == 12344);
   EXPECT(model_node_index(&m, 7 * 5000 + 1000) == 5000);
+  EXPECT(m.steps[0].ndload == 1 + nx * ny && m.nelset == 1 + nx * ny);
+  EXPECT(m.elsets[m.steps[0].dloads[77].elset].idx[0] == 76);
 #if defined(__SANITIZE_ADDRESS__)
   const double limit = 5.0;
 #else
   const double limit = 1.0;
 #endif
-  if (dt > limit) { fprintf(stderr, "t502: the 10^5-element deck took %.3f s (limit %.1f s)\n", dt, limit); fails++; }
+  if (dt > limit) { fprintf(stderr, "t502: the 10^5-element deck took %.3f s of CPU time (limit %.1f s)\n", dt, limit); fails++; }
   model_destroy(&m);
   free(b.p);
 }
