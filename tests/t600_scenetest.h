@@ -354,4 +354,92 @@ static inline void td_expect_error(const char *name, int argc, char **argv, cons
   free(text);
 }
 
+/* Every data line after each occurrence of *kw, in order, copied into lines[max] (returns count). */
+static inline int td_data_lines(const td_deck *d, const char *kw, char lines[][128], int max)
+{
+  const char *p = d->text;
+  int in = 0, n = 0;
+  size_t kl = strlen(kw);
+  while (p && *p) {
+    const char *e = strchr(p, '\n');
+    size_t len = e ? (size_t)(e - p) : strlen(p);
+    if (p[0] == '*' && p[1] == '*') { /* comment */ }
+    else if (p[0] == '*') in = strncasecmp(p + 1, kw, kl) == 0 && (len == kl + 1 || p[1 + kl] == ',');
+    else if (in && n < max) { snprintf(lines[n], 128, "%.*s", (int)(len < 127 ? len : 127), p); n++; }
+    p = e ? e + 1 : NULL;
+  }
+  return n;
+}
+
+/* Directed-edge check of a surface mesh: every edge (corner to corner along the element boundary;
+ * M3D9 through its mid-side nodes) appears at most once per direction; returns the number of
+ * edges used in one direction only (boundary edges) and counts directions used twice in *dup.
+ * A closed, consistently oriented surface has 0 and 0. */
+typedef struct { long long a, b; } td_edge;
+static inline int td_edge_cmp(const void *x, const void *y)
+{
+  const td_edge *p = x, *q = y;
+  if (p->a != q->a) return p->a < q->a ? -1 : 1;
+  return p->b < q->b ? -1 : p->b > q->b;
+}
+static inline int td_open_edges(const td_deck *d, const char *elset_prefix, int *dup, td_edge **open_out)
+{
+  td_edge *ed = malloc(sizeof *ed * (size_t)(8 * d->nel + 1));
+  int ne = 0;
+  for (int e = 0; e < d->nel; e++) {
+    const td_elem *el = &d->el[e];
+    if (elset_prefix && strncasecmp(el->elset, elset_prefix, strlen(elset_prefix)) != 0) continue;
+    long long poly[8];
+    int np = 0;
+    if (el->nn == 9) for (int a = 0; a < 4; a++) { poly[np++] = el->n[a]; poly[np++] = el->n[4 + a]; }
+    else if (el->nn == 3 || el->nn == 4) for (int a = 0; a < el->nn; a++) poly[np++] = el->n[a];
+    else continue;
+    for (int a = 0; a < np; a++) { ed[ne].a = poly[a]; ed[ne].b = poly[(a + 1) % np]; ne++; }
+  }
+  qsort(ed, (size_t)ne, sizeof *ed, td_edge_cmp);
+  int open = 0;
+  *dup = 0;
+  td_edge *ol = open_out ? malloc(sizeof *ol * (size_t)(ne + 1)) : NULL;
+  for (int i = 0; i < ne; i++) {
+    if (i + 1 < ne && !td_edge_cmp(&ed[i], &ed[i + 1])) (*dup)++;
+    td_edge r = {ed[i].b, ed[i].a};
+    if (!bsearch(&r, ed, (size_t)ne, sizeof *ed, td_edge_cmp)) { if (ol) ol[open] = ed[i]; open++; }
+  }
+  free(ed);
+  if (open_out) *open_out = ol;
+  return open;
+}
+
+/* Rank (0..6) of the rigid-body modes restricted to the constrained dofs: 6 means the
+ * constraints remove all rigid-body motion. cons: node id and dof (1..3) pairs. */
+static inline int td_rigid_rank(const td_deck *d, const long long *node, const int *dof, int n)
+{
+  double A[64][6];
+  int m = n < 64 ? n : 64;
+  for (int i = 0; i < m; i++) {
+    const double *x = td_x(d, node[i]);
+    int k = dof[i] - 1;
+    for (int j = 0; j < 6; j++) A[i][j] = 0;
+    A[i][k] = 1; /* translation k */
+    /* rotation about axis r: (e_r x x)_k */
+    double ex[3][3] = {{0, x[2], -x[1]}, {-x[2], 0, x[0]}, {x[1], -x[0], 0}}; /* [k][r]: (e_r x x)_k */
+    for (int r = 0; r < 3; r++) A[i][3 + r] = ex[k][r];
+  }
+  int rank = 0;
+  for (int c = 0; c < 6 && rank < m; c++) {
+    int piv = -1;
+    double best = 1e-12;
+    for (int i = rank; i < m; i++) if (fabs(A[i][c]) > best) { best = fabs(A[i][c]); piv = i; }
+    if (piv < 0) continue;
+    for (int j = 0; j < 6; j++) { double t = A[rank][j]; A[rank][j] = A[piv][j]; A[piv][j] = t; }
+    for (int i = 0; i < m; i++)
+      if (i != rank) {
+        double f = A[i][c] / A[rank][c];
+        for (int j = 0; j < 6; j++) A[i][j] -= f * A[rank][j];
+      }
+    rank++;
+  }
+  return rank;
+}
+
 #endif
