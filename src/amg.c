@@ -581,6 +581,10 @@ int amg_setup(amg *a)
 void amg_apply(void *ctx, const real *x, real *y)
 {
   amg *a = ctx;
+  if (!a->solver) {  /* no set-up yet: identity, rather than a crash */
+    memcpy(y, x, (size_t)a->n * sizeof(real));
+    return;
+  }
   vec_set(a, a->vb, x);
   vec_set(a, a->vx, a->zero);
   HYPRE_ParCSRMatrix A;
