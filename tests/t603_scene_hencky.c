@@ -86,7 +86,7 @@ int main(void)
   double s0 = td_data_num(&d, "INITIAL CONDITIONS", 1), sH = 0.4311 * E * cbrt(q * q);
   T_CHECK(s0 > 0 && s0 <= 2e-3 * sH, "prestress %g against Hencky centre stress %g", s0, sH);
   double inc = td_data_num(&d, "STATIC", 0);
-  T_CHECK(inc > 0 && inc < 1e-3 && td_data_num(&d, "STATIC", 1) == 1, "increment %g", inc);
+  T_CHECK(inc > 0 && inc <= 0.1 && td_data_num(&d, "STATIC", 1) == 1, "increment %g", inc);
   td_free(&d);
   T_CHECK(td_gen(&d, "hencky", ARGS("--prestress", "0", "--inc", "0.25")) == 0, "%s", ps_errmsg());
   T_CHECK(td_keyword(&d, "INITIAL CONDITIONS", 0) == NULL && td_data_num(&d, "STATIC", 0) == 0.25, "overrides");

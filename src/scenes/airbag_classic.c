@@ -8,7 +8,7 @@
  * scene's six statically determinate constraints at the edge mid-points.
  * Step: by default a damped dynamic step to the steady state (robust from the flat, slack start:
  * the mass keeps every Newton system regular); --static 1 writes a *STATIC step instead, with a
- * tiny isotropic prestress and a small first increment so the flat start is well-posed.
+ * tiny isotropic prestress so the flat start is well-posed (load ramped in increments of --inc).
  * Normals point into the bag (bottom sheet +z, top -z): positive pressure inflates it.
  */
 #include <math.h>
@@ -37,7 +37,7 @@ static const scene_opt classic_opts[K_NOPT] = {
     [K_DT] = {"dt", OPT_REAL, 5e-4, 0, HUGE_VAL, 1, 0, "s", "time increment (dynamic)", NULL},
     [K_ALPHA] = {"alpha", OPT_REAL, -0.1, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha (dynamic)", NULL},
     [K_PRESTRESS] = {"prestress", OPT_REAL, NAN, 0, HUGE_VAL, 0, 0, "Pa", "isotropic initial stress (auto: static 1e-3 p L/(4t), dynamic 0)", NULL},
-    [K_INC] = {"inc", OPT_REAL, NAN, 0, 1, 1, 0, "", "first load increment of the unit static step (auto)", NULL},
+    [K_INC] = {"inc", OPT_REAL, 0.05, 0, 1, 1, 0, "", "load increment of the unit static step (cut back by the solver)", NULL},
     [K_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
     [K_PRINT] = {"print", OPT_INT, 10, 0, 1e9, 0, 0, "", "history of nset CENTER every n steps (0: none)", NULL},
 };
@@ -76,14 +76,7 @@ static int classic_write(const double *v, FILE *out)
   const gidx ne = 2 * (gidx)m * m;
   double s0 = v[K_PRESTRESS];
   if (isnan(s0)) s0 = st ? 1e-3 * p * L / (4 * t) : 0;
-  double inc = v[K_INC];
-  if (isnan(inc)) {
-    inc = 0.1;
-    if (s0 > 0) { /* as hencky.c: the prestressed string's linear deflection against w ~ f^(1/3) */
-      double wl = p * 0.25 * L * L / (4 * s0 * t), f = pow(0.2167 * L / 0.848528137423857 / wl, 1.5);
-      if (0.5 * f < inc) inc = 0.5 * f;
-    } else inc = 1e-3;
-  }
+  const double inc = v[K_INC];
   char b[4][32];
   fprintf(out, "*HEADING\nparasol gen airbag-classic: inflated square airbag benchmark, %s model, %dx%d M3D4 per sheet\n",
           quarter ? "quarter" : "full", m, m);

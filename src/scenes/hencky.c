@@ -8,8 +8,9 @@
  * M3D3 splits each cell along one diagonal. Node order counter-clockwise seen from +z: normals +z,
  * so the positive pressure (acting against the normal) deflects the disc towards -z:
  * u3(CENTER) = -w0. The flat start has no out-of-plane stiffness: a tiny isotropic prestress
- * (default 1e-3 of the Hencky centre stress, which lowers w0 by 0.035 %) and a small first load
- * increment make the *STATIC step's first Newton iterations well-posed.
+ * (default 1e-3 of the Hencky centre stress, which lowers w0 by 0.035 %) makes the *STATIC step's
+ * first Newton systems regular; the load is ramped over increments of 0.05 (cut back by the
+ * solver where Newton fails: on the default mesh one cut-back, 22 increments, w0 within 0.05 %).
  */
 #include <math.h>
 #include <stdio.h>
@@ -33,7 +34,7 @@ static const scene_opt hencky_opts[H_NOPT] = {
     [H_NU] = {"nu", OPT_REAL, 0.3, -1, 0.5, 1, 0, "", "Poisson ratio (the reference 0.65344 is for 0.3)", NULL},
     [H_PRESSURE] = {"pressure", OPT_REAL, 10, 0, HUGE_VAL, 1, 0, "Pa", "uniform pressure p (default p a/(E t) = 1e-4)", NULL},
     [H_PRESTRESS] = {"prestress", OPT_REAL, NAN, 0, HUGE_VAL, 0, 0, "Pa", "isotropic initial stress (auto: 1e-3 x Hencky centre stress)", NULL},
-    [H_INC] = {"inc", OPT_REAL, NAN, 0, 1, 1, 0, "", "first load increment of the unit step (auto: from the prestress)", NULL},
+    [H_INC] = {"inc", OPT_REAL, 0.05, 0, 1, 1, 0, "", "load increment of the unit static step (the solver cuts it back where Newton fails)", NULL},
     [H_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n increments (0: none)", NULL},
     [H_PRINT] = {"print", OPT_INT, 1, 0, 1e9, 0, 0, "", "history of nset CENTER every n increments (0: none)", NULL},
 };
@@ -120,16 +121,7 @@ static int hencky_write(const double *v, FILE *out)
   const double a = v[H_RADIUS], t = v[H_THICK], E = v[H_E], p = v[H_PRESSURE];
   const double q = p * a / (E * t), w0 = 0.65344 * a * cbrt(q);
   const double s0 = isnan(v[H_PRESTRESS]) ? 1e-3 * 0.4311 * E * cbrt(q * q) : v[H_PRESTRESS];
-  /* Load fraction at which the prestressed string's linear deflection p a^2/(4 s0 t) meets
-   * Hencky's cube-root law: below it the first Newton iterate does not overshoot. */
-  double inc = v[H_INC];
-  if (isnan(inc)) {
-    inc = 0.1;
-    if (s0 > 0) {
-      double wl = p * a * a / (4 * s0 * t), f = pow(w0 / wl, 1.5);
-      if (0.5 * f < inc) inc = 0.5 * f;
-    } else inc = 1e-3;
-  }
+  const double inc = v[H_INC];
   hencky_grid g = {n * r, rings * r, v[H_CORE] * a, a};
   const gidx ncore = (gidx)(g.M + 1) * (g.M + 1), nnode = ncore + (gidx)4 * g.M * g.NR;
   const gidx ncell = (gidx)n * n + (gidx)4 * n * rings, nelem = type == 0 ? 2 * ncell : ncell;
@@ -144,7 +136,7 @@ static int hencky_write(const double *v, FILE *out)
           scene_fmt(b[0], w0));
   fprintf(out, "** (normals +z, positive pressure acts against them). %lld nodes; core %dx%d cells,\n"
                "** %d rings of %d cells. Rim nodes (nset RIM) fixed in dofs 1-3. Prestress %s Pa\n"
-               "** (isotropic, regularizes the flat start), first increment %s of the unit step.\n",
+               "** (isotropic, regularizes the flat start), load increment %s of the unit step.\n",
           (long long)nnode, n, n, rings, 4 * n, scene_fmt(b[0], s0), scene_fmt(b[1], inc));
   fprintf(out, "*NODE, NSET=ALL\n");
   for (int j = 0; j <= g.M; j++)
