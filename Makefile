@@ -72,6 +72,10 @@ test: deps
 experiments: all
 	@for d in experiments/*/; do [ -x $$d/run.sh ] && echo "== $$d" && $$d/run.sh; done; true
 
+# libFuzzer + ASan/UBSan on the deck reader (clang); FUZZ_SECONDS=1800 for the 30-minute run
+fuzz:
+	sh tools/fuzz.sh
+
 clean:
 	rm -rf build build-asan
 

@@ -87,6 +87,7 @@ void amg_opts_default(amg_opts *o)
   if ((s = getenv("PARASOL_AMG_RELAX"))) o->relax = atoi(s);
   if ((s = getenv("PARASOL_AMG_AGG"))) o->agg_levels = atoi(s);
   if ((s = getenv("PARASOL_AMG_PMAX"))) o->pmax = atoi(s);
+  if ((s = getenv("PARASOL_AMG_CAP"))) o->cap = atoi(s);
 }
 
 void amg_set_opts(amg *a, const amg_opts *o) { a->o = *o; }

@@ -16,6 +16,7 @@
  * the diagonal nodal part is added in the matrix-vector product. */
 #include "solver.h"
 #include "ebe.h"
+#include "amg.h"
 #include "error.h"
 #include "gmres.h"
 #include "hht.h"
@@ -50,6 +51,10 @@ typedef struct {
   int ngrav; real **Gv; int *gamp;
   gidx ncl; lidx *cl_dof; real *cl_val; int *cl_amp;
   solver_opts so;
+  amg *amg;                    /* assembled K_eff + BoomerAMG (precond amg), NULL otherwise */
+  int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
+  int amg_last_its;            /* GMRES iterations of the last solve, -1 before the first */
+  real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
   /* current increment's coefficients */
   hht_params hp;
   real alpha, cv;
@@ -62,6 +67,7 @@ typedef struct {
   lidx ncell;
   /* counters */
   long long gmres_its_inc;
+  real *gmres_work; size_t gmres_work_n;
   int newton_its_inc;
   real last_res;
 } run_ctx;
@@ -152,6 +158,14 @@ static void op_precond(void *ctx, const real *x, real *y)
   timing_stop(PH_GMRES_PRECOND);
 }
 
+static void op_precond_amg(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  timing_start(PH_GMRES_PRECOND);
+  amg_apply(rc->amg, x, y);
+  timing_stop(PH_GMRES_PRECOND);
+}
+
 static void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out)
 {
   run_ctx *rc = ctx;
@@ -228,9 +242,9 @@ static void step_setup(run_ctx *rc, int s)
 
 /* ---------- one Newton solve for the increment t0 -> t0+dt ---------- */
 
-enum { INC_OK = 0, INC_NEWTON = 1, INC_ELEMENT = 2, INC_NONFINITE = 3 };
+enum { INC_OK = 0, INC_NEWTON = 1, INC_ELEMENT = 2, INC_NONFINITE = 3, INC_LINEAR = 4 };
 static const char *inc_reason[] = {"converged", "Newton did not converge", "an element inverted",
-                                   "NaN or Inf in the residual"};
+                                   "NaN or Inf in the residual", "the AMG preconditioner failed"};
 
 /* kinematics of the iterate: a1, v1 from u1 (owned dofs) */
 static void kinematics(run_ctx *rc)
@@ -294,31 +308,65 @@ static int newton(run_ctx *rc, real t1, real ramp)
     timing_stop(PH_CONVERGENCE);
     if (!isfinite(rn)) return INC_NONFINITE;
     rc->last_res = rn / ref;
+    if (rc->trace_newton && rc->rank == 0)
+      fprintf(stderr, "  newton %d: |G|/ref %.3e  |du| %.3e  |u1-u0| %.3e\n", k, rn / ref, dun, incn);
     int conv = rn <= 1e-3 * tol * ref || rn <= 1e-300 ||
                (k > 0 && rn <= tol * ref && dun <= tol * fmax(incn, 1e-300));
     if (conv) return INC_OK;
     if (k >= rc->so.max_iter) return INC_NEWTON;
-    /* Jacobi diagonal of K_eff */
-    timing_start(PH_GMRES);
+    /* nodal (mass, damping) diagonal of K_eff; element matrices are already stored */
     if (rc->dynamic) hht_nodal_diagonal(&rc->hp, n, rc->M, rc->C, rc->Dg);
     else memset(rc->Dg, 0, (size_t)n * sizeof(real));
-    ebe_diag(rc->e, rc->yl);
-    comm_globalize(rc->t, rc->yl, 3);
-    for (lidx i = 0; i < n; i++) {
-      real dg = rc->yl[i] + rc->Dg[i];
-      rc->dinv[i] = rc->fixed[i] || dg == 0.0 ? 1.0 : 1.0 / dg;
-      rc->gwork[i] = -rc->G[i];
-      rc->du[i] = 0.0;
+    const int use_amg = rc->so.precond == PRECOND_AMG;
+    if (use_amg) {
+      timing_start(PH_MATRICES);
+      int ae = amg_assemble(rc->amg, rc->Dg, rc->fixed);
+      timing_stop(PH_MATRICES);
+      if (ae) return INC_LINEAR;
     }
-    gmres_op op = {n, op_apply, op_precond, op_dots, rc};
-    gmres_opts go = {rc->so.gmres_tol, 0.0, rc->so.restart, rc->so.max_gmres};
+    timing_start(PH_GMRES);
+    if (use_amg) {
+      if (amg_should_rebuild(rc->amg, rc->amg_last_its) && amg_setup(rc->amg) != PS_OK) {
+        timing_stop(PH_GMRES);
+        return INC_LINEAR;
+      }
+    } else {
+      ebe_diag(rc->e, rc->yl);
+      comm_globalize(rc->t, rc->yl, 3);
+      for (lidx i = 0; i < n; i++) {
+        real dg = rc->yl[i] + rc->Dg[i];
+        rc->dinv[i] = rc->fixed[i] || dg == 0.0 ? 1.0 : 1.0 / dg;
+      }
+    }
+    for (lidx i = 0; i < n; i++) { rc->gwork[i] = -rc->G[i]; rc->du[i] = 0.0; }
+    /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (choice 2, gamma 0.9,
+     * with the safeguard of their paper; never tighter than the fixed tolerance) */
+    real eta = rc->so.gmres_tol;
+    if (rc->o->forcing_ew) {
+      real e = 0.1;
+      if (k > 0) {
+        real r = rn / rc->res_prev;
+        e = 0.9 * r * r;
+        real sg = 0.9 * rc->eta_prev * rc->eta_prev;
+        if (sg > 0.1) e = fmax(e, sg);
+      }
+      eta = fmin(0.1, fmax(e, rc->so.gmres_tol));
+      rc->eta_prev = eta;
+    }
+    rc->res_prev = rn;
+    gmres_op op = {n, op_apply, use_amg ? op_precond_amg : op_precond, op_dots, rc};
+    gmres_opts go = {eta, 0.0, rc->so.restart, rc->so.max_gmres};
     gmres_result gr;
-    static real *work = NULL;
-    static size_t work_n = 0;
     size_t need = gmres_work_size(n, go.restart);
-    if (need > work_n) { free(work); work = ps_malloc(need * sizeof(real)); work_n = need; }
-    gmres_solve(&op, rc->gwork, rc->du, &go, work, &gr);
+    if (need > rc->gmres_work_n) {
+      free(rc->gmres_work);
+      rc->gmres_work = ps_malloc(need * sizeof(real));
+      rc->gmres_work_n = need;
+    }
+    gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
     timing_stop(PH_GMRES);
+    rc->amg_last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
+    if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
     rc->gmres_its_inc += gr.iterations;
     timing_count(CNT_GMRES, gr.iterations);
     timing_count(CNT_NEWTON, 1);
@@ -423,8 +471,10 @@ static void progress_line(run_ctx *rc, int s, long long inc, real t, real T, dou
   double el = ts.tv_sec + 1e-9 * ts.tv_nsec - t_start;
   double frac = T > 0 ? t / T : 1;
   double eta = frac > 0 ? el * (1 - frac) / frac : 0;
-  fprintf(stderr, "\rstep %d inc %lld  t=%.5g/%.5g  newton %d  gmres %lld  res %.2e  ETA %.0fs   ",
-          s + 1, inc, t, T, rc->newton_its_inc, rc->gmres_its_inc, rc->last_res, eta);
+  /* on a terminal one line rewritten in place; with --progress one line per increment */
+  fprintf(stderr, "%sstep %d inc %lld  t=%.5g/%.5g  newton %d  gmres %lld  res %.2e  ETA %.0fs%s",
+          rc->o->progress == 2 ? "" : "\r", s + 1, inc, t, T, rc->newton_its_inc, rc->gmres_its_inc,
+          rc->last_res, eta, rc->o->progress == 2 ? "\n" : "   ");
 }
 
 int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *o, solver_summary *sum)
@@ -435,6 +485,19 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   memset(sum, 0, sizeof *sum);
   sum->failed_step = -1;
   ebe_create(d, &rc->e);
+  rc->amg_last_its = -1;
+  rc->trace_newton = getenv("PARASOL_TRACE_NEWTON") != NULL;
+  int need_amg = 0;
+  for (int s = 0; s < m->nstep; s++) {
+    solver_opts so = model_solver_opts(m, s);
+    need_amg |= (o->precond != PRECOND_DEFAULT ? o->precond : so.precond) == PRECOND_AMG;
+  }
+  if (need_amg) {
+    timing_start(PH_COMM_SETUP);
+    int ae = amg_create(comm, d, &rc->amg);
+    timing_stop(PH_COMM_SETUP);
+    if (ae) { ebe_destroy(&rc->e); return ae; }
+  }
   lidx nl = rc->nl, n = rc->n;
   rc->u0 = vec(nl); rc->v0 = vec(nl); rc->a0 = vec(nl);
   rc->u1 = vec(nl); rc->v1 = vec(nl); rc->a1 = vec(nl);
@@ -560,7 +623,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     history_close(&rc->hist);
     time_total += T;
   }
-  if (o->progress && rc->rank == 0) fprintf(stderr, "\n");
+  if (o->progress == 1 && rc->rank == 0) fprintf(stderr, "\n");
 
 done:
   sum->elem_evals = timing_counter(CNT_ELEM_EVALS);
@@ -571,6 +634,8 @@ done:
   free(rc->Dg); free(rc->dinv); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
   free(rc->cell_type); free(rc->cell_id); free(rc->cell_ptr); free(rc->cell_conn); free(rc->ws); free(rc->ps);
   free(rc->frame_times);
+  free(rc->gmres_work);
+  amg_destroy(&rc->amg);
   ebe_destroy(&rc->e);
   return err;
 }

@@ -1,6 +1,7 @@
 /* main.c: the command line — parasol run | gen | partition | calibrate (DESIGN §9).
  * Exit codes: 0 success, 1 bad input (deck, option, unwritable output), 2 numerical
  * failure (with the step and the reason). */
+#include "amg.h"
 #include "deck.h"
 #include "error.h"
 #include "model.h"
@@ -18,7 +19,7 @@ static const char *usage =
   "usage:\n"
   "  parasol run DECK [--out DIR] [--balance STRATEGY] [--threads N] [--bind] [--timing-json F]\n"
   "                   [--precond jacobi|amg] [--checkpoint-every N] [--restart FILE]\n"
-  "                   [--weights FILE] [--quiet]\n"
+  "                   [--weights FILE] [--forcing fixed|ew] [--quiet]\n"
   "  parasol gen airbag|airbag-classic|g12|hencky|catenary [--key value ...] > deck.inp\n"
   "  parasol partition DECK --parts LIST --strategy NAME|all [--csv] [--weights FILE]\n"
   "  parasol calibrate [--out weights.txt] [--seconds S]\n"
@@ -99,6 +100,7 @@ int main(int argc, char **argv)
 {
   int provided;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  amg_library_init();
   int rank = rank_of();
   int st = PS_OK;
   if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h") || !strcmp(argv[1], "help")) {
@@ -120,6 +122,7 @@ int main(int argc, char **argv)
   if (st && rank == 0) fprintf(stderr, "parasol: %s\n", ps_errmsg());
   int code = st == PS_OK ? 0 : st == PS_ENUMERIC ? 2 : 1;
   fflush(stdout);
+  amg_library_finalize();
   MPI_Finalize();
   return code;
 }

@@ -120,7 +120,7 @@ real model_amplitude(const model *m, int amp, real t)
 
 solver_opts model_solver_opts(const model *m, int s)
 {
-  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_JACOBI};
+  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_AMG};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)

@@ -21,7 +21,7 @@
 
 typedef struct {
   const char *deck, *out, *balance, *timing_json, *restart, *weights;
-  int threads, bind, quiet, checkpoint_every, precond;
+  int threads, bind, quiet, checkpoint_every, precond, forcing_ew, progress;
 } run_args;
 
 static int rank_of(void) { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
@@ -55,6 +55,13 @@ static int parse_run(int argc, char **argv, run_args *a)
     else if (!strcmp(o, "--restart")) { NEEDV(); a->restart = v; }
     else if (!strcmp(o, "--weights")) { NEEDV(); a->weights = v; }
     else if (!strcmp(o, "--quiet")) a->quiet = 1;
+    else if (!strcmp(o, "--progress")) a->progress = 1;
+    else if (!strcmp(o, "--forcing")) {
+      NEEDV();
+      if (!strcasecmp(v, "ew")) a->forcing_ew = 1;
+      else if (!strcasecmp(v, "fixed")) a->forcing_ew = 0;
+      else return ps_error(PS_EINPUT, "unknown --forcing '%s' (fixed or ew)", v);
+    }
     else if (!strcmp(o, "--precond")) {
       NEEDV();
       if (!strcasecmp(v, "jacobi")) a->precond = PRECOND_JACOBI;
@@ -89,7 +96,9 @@ static void print_header(const model *m, const run_args *a, int nranks, int nthr
   gidx cnt[ELEM_NTYPES];
   model_type_counts(m, cnt);
   printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
-  printf("  ranks x threads: %d x %d   balance: %s\n", nranks, nthreads, a->balance);
+  int pc = a->precond != PRECOND_DEFAULT ? a->precond : model_solver_opts(m, 0).precond;
+  printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s%s\n", nranks, nthreads, a->balance,
+         pc == PRECOND_AMG ? "amg" : "jacobi", a->forcing_ew ? "   forcing: Eisenstat-Walker" : "");
   printf("  %s\n", topoline);
   if (bindnote[0]) printf("  %s\n", bindnote);
   if (warn && warn[0]) printf("  warning: %s\n", warn);
@@ -166,8 +175,8 @@ int run_command(int argc, char **argv)
   if (st) { model_destroy(&m); return st; }
   if (rank == 0 && !a.quiet) print_header(&m, &a, nranks, nthreads, topoline, warn, bindnote);
 
-  solver_opts_run so = {a.out, a.quiet, !a.quiet && isatty(STDERR_FILENO), a.precond,
-                        a.checkpoint_every, a.restart, 10};
+  solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.precond,
+                        a.checkpoint_every, a.restart, 10, a.forcing_ew};
   solver_summary sum;
   st = solver_run(comm, &m, d, &so, &sum);
   char failmsg[4096] = "";
@@ -176,7 +185,8 @@ int run_command(int argc, char **argv)
 
   gidx cnt[ELEM_NTYPES];
   model_type_counts(&m, cnt);
-  const char *pc = so.precond == PRECOND_AMG ? "amg" : "jacobi";
+  int pcode = so.precond != PRECOND_DEFAULT ? so.precond : model_solver_opts(&m, 0).precond;
+  const char *pc = pcode == PRECOND_AMG ? "amg" : "jacobi";
   timing_info ti = {nranks, nthreads, bound, a.balance, pc, a.deck,
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
