@@ -17,6 +17,7 @@
 #include "solver.h"
 #include "ebe.h"
 #include "amg.h"
+#include "checkpoint.h"
 #include "error.h"
 #include "gmres.h"
 #include "hht.h"
@@ -26,6 +27,7 @@
 #include "vtk.h"
 
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,6 +54,8 @@ typedef struct {
   gidx ncl; lidx *cl_dof; real *cl_val; int *cl_amp;
   solver_opts so;
   amg *amg;                    /* assembled K_eff + BoomerAMG (precond amg), NULL otherwise */
+  int inject_rank; long long inject_inc;  /* PARASOL_INJECT_INVERTED=rank:increment (tests) */
+  long long inc_global;        /* increments completed in the run */
   int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
   int amg_last_its;            /* GMRES iterations of the last solve, -1 before the first */
   real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
@@ -261,6 +265,12 @@ static int residual(run_ctx *rc, int want_K)
   if (rc->dynamic) comm_localize(rc->t, rc->v1, 3);
   timing_stop(PH_GMRES_HALO);
   int st = ebe_force_for_elems(rc->e, rc->u1, rc->v1, w, rc->dynamic ? rc->cv : 0.0, want_K, rc->F);
+  /* fault injection for the collective-failure tests: this rank "meets an inverted
+   * element" on the first attempt of one increment */
+  if (rc->rank == rc->inject_rank && rc->inc_global + 1 == rc->inject_inc) {
+    st = KERN_INVERTED;
+    rc->inject_rank = -1;
+  }
   timing_start(PH_MAT_GATHER);
   comm_globalize(rc->t, rc->F, 3);
   timing_stop(PH_MAT_GATHER);
@@ -444,6 +454,15 @@ static int mkdir_p(const char *path)
   return access(buf, W_OK) == 0 ? 0 : -1;
 }
 
+/* Collective: make the output directory (rank 0) and agree on the outcome. */
+static int mkdir_p_all(run_ctx *rc, const char *dir)
+{
+  int bad = 0;
+  if (rc->rank == 0) bad = mkdir_p(dir) != 0;
+  MPI_Bcast(&bad, 1, MPI_INT, 0, rc->comm);
+  return bad ? ps_error(PS_EINPUT, "cannot write to output directory '%s'", dir) : PS_OK;
+}
+
 /* ---------- the run ---------- */
 
 static real *vec(lidx n) { return ps_calloc((size_t)n + 1, sizeof(real)); }
@@ -487,6 +506,9 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   ebe_create(d, &rc->e);
   rc->amg_last_its = -1;
   rc->trace_newton = getenv("PARASOL_TRACE_NEWTON") != NULL;
+  rc->inject_rank = -1;
+  const char *inj = getenv("PARASOL_INJECT_INVERTED");
+  if (inj && sscanf(inj, "%d:%lld", &rc->inject_rank, &rc->inject_inc) != 2) rc->inject_rank = -1;
   int need_amg = 0;
   for (int s = 0; s < m->nstep; s++) {
     solver_opts so = model_solver_opts(m, s);
@@ -530,18 +552,33 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   int want_out = 0;
   for (int s = 0; s < m->nstep; s++) want_out |= (m->steps[s].output_freq ? m->steps[s].output_freq : m->output_freq) > 0;
   for (int s = 0; s < m->nstep; s++) want_out |= m->steps[s].nprint + m->nprint > 0;
-  if (want_out) {
-    int bad = 0;
-    if (rc->rank == 0) bad = mkdir_p(o->outdir) != 0;
-    MPI_Bcast(&bad, 1, MPI_INT, 0, comm);
-    if (bad) { err = ps_error(PS_EINPUT, "cannot write to output directory '%s'", o->outdir); goto done; }
+  want_out |= o->checkpoint_every > 0;
+  if (want_out && (err = mkdir_p_all(rc, o->outdir)) != 0) goto done;
+
+  /* --restart: the state, counters and output positions of the checkpoint */
+  ckpt_meta rs;
+  memset(&rs, 0, sizeof rs);
+  int resuming = 0, s0 = 0;
+  if (o->restart) {
+    real *ft = NULL;
+    timing_start(PH_IO);
+    err = checkpoint_read(comm, o->restart, m, d, &rs, &ft, rc->u0, rc->v0, rc->a0, rc->Q0);
+    timing_stop(PH_IO);
+    if (err) goto done;
+    resuming = 1; s0 = rs.step;
+    rc->frame = rc->nframe_cap = rs.nframe;
+    rc->frame_times = ft;
+    sum->increments = rc->inc_global = rs.total_inc; sum->newton = rs.newton; sum->gmres = rs.gmres; sum->cutbacks = rs.cutbacks;
   }
+  const char *kill_env = getenv("PARASOL_KILL_AFTER");  /* test hook: SIGKILL after N increments */
+  const long long kill_after = kill_env ? atoll(kill_env) : -1;
 
   struct timespec ts0;
   clock_gettime(CLOCK_MONOTONIC, &ts0);
   double wall0 = ts0.tv_sec + 1e-9 * ts0.tv_nsec;
   real time_total = 0;
-  for (int s = 0; s < m->nstep && !err; s++) {
+  for (int s = 0; s < s0; s++) time_total += m->steps[s].total;
+  for (int s = s0; s < m->nstep && !err; s++) {
     const step *st = &m->steps[s];
     step_setup(rc, s);
     rc->dynamic = st->kind == STEP_DYNAMIC;
@@ -553,17 +590,31 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     memcpy(pr, m->prints, (size_t)m->nprint * sizeof *pr);
     memcpy(pr + m->nprint, st->prints, (size_t)st->nprint * sizeof *pr);
     timing_start(PH_IO);
-    err = history_open(comm, m, d, pr, np, o->outdir, s > 0, &rc->hist);
+    if (resuming && rc->rank == 0) err = history_truncate(m, pr, np, o->outdir, rs.hist_bytes);
+    MPI_Bcast(&err, 1, MPI_INT, 0, comm);
+    if (!err && np > CKPT_MAX_HIST && o->checkpoint_every > 0)
+      err = ps_error(PS_EINPUT, "checkpoints keep at most %d *NODE PRINT files per step; this step has %d",
+                     CKPT_MAX_HIST, np);
+    if (!err) err = history_open(comm, m, d, pr, np, o->outdir, s > 0 || resuming, &rc->hist);
     free(pr);
     if (!err && ofreq > 0 && rc->frame == 0) err = write_frame(rc, time_total);
     timing_stop(PH_IO);
     if (err) break;
-    /* the new step's loads apply from its start: Q0 and a0 from them */
-    if (rc->dynamic) initial_acceleration(rc, 0.0, 1.0);
+    /* the new step's loads apply from its start: Q0 and a0 from them (a resumed step has
+     * them from the checkpoint) */
+    if (rc->dynamic && !resuming) initial_acceleration(rc, 0.0, 1.0);
 
-    real t = 0, T = st->total, dt = st->dt, dt_max = st->dt;
+    /* static increments may grow up to the step time (Abaqus's default maximum);
+     * dynamic ones back to the deck's increment */
+    real t = 0, T = st->total, dt = st->dt, dt_max = rc->dynamic ? st->dt : st->total;
     long long inc = 0;
     int easy = 0;
+    if (resuming) {
+      t = rs.t; inc = rs.inc; dt = rs.dt; easy = rs.easy;
+      comm_localize(rc->t, rc->u0, 3);
+      comm_localize(rc->t, rc->v0, 3);
+      resuming = 0;
+    }
     while (t < T * (1 - 1e-12) && !err) {
       real h = fmin(dt, T - t);
       int cut = 0, r;
@@ -584,10 +635,20 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         easy = 0;
       }
       if (r != INC_OK) {
+        /* the last converged state is u0, v0, a0: write it for a look and a restart */
+        char where[1200] = "";
+        ckpt_meta cm = {s, inc, t, dt, easy, sum->increments, sum->newton, sum->gmres, sum->cutbacks,
+                        rc->frame, rc->hist.n, {0}};
+        if (rc->rank == 0) history_offsets(&rc->hist, cm.hist_bytes, CKPT_MAX_HIST);
+        int e2 = mkdir_p_all(rc, o->outdir);
+        if (!e2) e2 = checkpoint_write(comm, o->outdir, m, d, &cm, rc->frame_times, rc->u0, rc->v0, rc->a0,
+                                       rc->Q0, where, sizeof where);
+        if (!e2 && ofreq > 0) e2 = write_frame(rc, time_total + t);
         sum->failed_step = s;
         snprintf(sum->reason, sizeof sum->reason,
-                 "step %d at t=%.6g: %s after %d cut-backs (increment %.3g)", s + 1, time_total + t,
-                 inc_reason[r], cut, h);
+                 "step %d at t=%.6g: %s after %d cut-backs (increment %.3g); last converged state %s%s",
+                 s + 1, time_total + t, inc_reason[r], cut, h, e2 ? "could not be written" : "written to ",
+                 e2 ? "" : where);
         err = ps_error(PS_ENUMERIC, "%s", sum->reason);
         break;
       }
@@ -603,6 +664,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       timing_stop(PH_NEWMARK);
       t += h; inc++;
       sum->increments++;
+      rc->inc_global = sum->increments;
       sum->newton += rc->newton_its_inc;
       sum->gmres += rc->gmres_its_inc;
       sum->final_residual = rc->last_res;
@@ -618,7 +680,24 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         err = write_frame(rc, time_total + t);
       }
       timing_stop(PH_IO);
+      if (!err && o->checkpoint_every > 0 && sum->increments % o->checkpoint_every == 0) {
+        ckpt_meta cm = {s, inc, t, dt, easy, sum->increments, sum->newton, sum->gmres, sum->cutbacks,
+                        rc->frame, rc->hist.n, {0}};
+        if (rc->rank == 0) history_offsets(&rc->hist, cm.hist_bytes, CKPT_MAX_HIST);
+        timing_start(PH_IO);
+        err = checkpoint_write(comm, o->outdir, m, d, &cm, rc->frame_times, rc->u0, rc->v0, rc->a0, rc->Q0,
+                               NULL, 0);
+        timing_stop(PH_IO);
+        /* a restart builds its AMG hierarchy afresh: so does the run that goes on, so both
+         * continue with the same bits */
+        if (rc->amg) {
+          amg_destroy(&rc->amg);
+          if (!err) err = amg_create(comm, d, &rc->amg);
+          rc->amg_last_its = -1;
+        }
+      }
       if (o->progress && rc->rank == 0) progress_line(rc, s, inc, t, T, wall0);
+      if (sum->increments == kill_after) raise(SIGKILL);
     }
     history_close(&rc->hist);
     time_total += T;

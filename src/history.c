@@ -5,6 +5,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_print *prints, int n,
                  const char *outdir, int append, history *h)
@@ -94,4 +95,21 @@ void history_close(history *h)
   }
   free(h->f);
   h->f = NULL; h->n = 0;
+}
+
+void history_offsets(const history *h, long long *bytes, int max)
+{
+  for (int k = 0; k < h->n && k < max; k++) bytes[k] = h->f[k].fp ? (long long)ftell(h->f[k].fp) : 0;
+}
+
+int history_truncate(const model *m, const node_print *prints, int n, const char *outdir,
+                     const long long *bytes)
+{
+  for (int k = 0; k < n; k++) {
+    char path[1024];
+    snprintf(path, sizeof path, "%s/history-%s.csv", outdir, m->nsets[prints[k].nset].name);
+    if (truncate(path, (off_t)bytes[k]) != 0)
+      return ps_error(PS_EINPUT, "cannot resume %s: %s", path, strerror(errno));
+  }
+  return PS_OK;
 }

@@ -33,5 +33,11 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
 /* Write rows for increment number inc (1-based within the step) at time t if due. */
 int history_write(MPI_Comm comm, const model *m, history *h, int inc, real t, const real *u, int force);
 void history_close(history *h);
+/* Rank 0: current size in bytes of each history file (for checkpoints). */
+void history_offsets(const history *h, long long *bytes, int max);
+/* Rank 0: cut history files of print requests prints[n] back to bytes[k] (restart drops
+ * the rows written after the checkpoint). Returns 0 or PS_EINPUT. */
+int history_truncate(const model *m, const node_print *prints, int n, const char *outdir,
+                     const long long *bytes);
 
 #endif

@@ -1,0 +1,30 @@
+# t800_checkpoint: a run killed with SIGKILL and restarted from its checkpoint ends bitwise
+# equal (histories, frames, pvd) to the uninterrupted run with the same ranks and
+# checkpoint settings, serial and on 2 ranks; only the last two checkpoints are kept; a
+# checkpoint from another deck or another rank count is refused with a clear message.
+. tests/lib.sh
+"$PARASOL" gen airbag --n 8 --steps 24 --print 1 --output-frequency 4 > "$T/bag.inp" || fail "gen"
+for np in 1 2; do
+  run="mpirun --oversubscribe -np $np $PARASOL run $T/bag.inp --quiet --checkpoint-every 5"
+  $run --out "$T/full$np" || fail "np=$np uninterrupted run"
+  PARASOL_KILL_AFTER=13 $run --out "$T/cut$np" 2>/dev/null && fail "np=$np: the killed run exited 0"
+  n=$(ls "$T/cut$np"/checkpoint-*.bin | wc -l)
+  [ "$n" -eq 2 ] || fail "np=$np: $n checkpoints kept, expected 2"
+  [ -f "$T/cut$np/checkpoint-00000010.bin" ] || fail "np=$np: no checkpoint at increment 10"
+  $run --out "$T/cut$np" --restart "$T/cut$np/checkpoint-00000010.bin" || fail "np=$np restart"
+  cmp "$T/full$np/history-CENTER.csv" "$T/cut$np/history-CENTER.csv" || fail "np=$np: histories differ"
+  cmp "$T/full$np/run.pvd" "$T/cut$np/run.pvd" || fail "np=$np: run.pvd differs"
+  for f in "$T/full$np"/frames/*; do cmp "$f" "$T/cut$np/frames/$(basename "$f")" || fail "np=$np: $f differs"; done
+  rows=$(($(wc -l < "$T/full$np/history-CENTER.csv") - 1))
+  [ "$rows" -eq 48 ] || fail "np=$np: $rows history rows, expected 24 increments x 2 nodes"
+done
+# refusals
+mpirun --oversubscribe -np 2 "$PARASOL" run "$T/bag.inp" --quiet --out "$T/x" --restart "$T/cut1/checkpoint-00000020.bin" 2> "$T/err" \
+  && fail "a 1-rank checkpoint was accepted by 2 ranks"
+grep -q "written by 1 ranks" "$T/err" || fail "rank-count message: $(cat "$T/err")"
+sed 's/^1, -0.1524, -0.1524, 0$/1, -0.1525, -0.1524, 0/' "$T/bag.inp" > "$T/other.inp"
+cmp -s "$T/bag.inp" "$T/other.inp" && fail "could not make a different deck"
+"$PARASOL" run "$T/other.inp" --quiet --out "$T/y" --restart "$T/cut1/checkpoint-00000020.bin" 2> "$T/err"
+[ $? -eq 1 ] || fail "a checkpoint of another deck: exit code not 1"
+grep -q "different deck" "$T/err" || fail "other-deck message: $(cat "$T/err")"
+exit 0
