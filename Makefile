@@ -17,8 +17,8 @@ ifeq ($(DEBUG),1)
 CFLAGS  += -O0
 endif
 ifeq ($(ASAN),1)
-CFLAGS  += -fsanitize=address,undefined -fno-omit-frame-pointer
-LDFLAGS += -fsanitize=address,undefined
+CFLAGS  += -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+LDFLAGS += -fsanitize=address,undefined -fno-sanitize-recover=undefined
 BUILD   := build-asan
 endif
 ifeq ($(PEDANTIC),1)

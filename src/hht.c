@@ -379,6 +379,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
     if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
     rc->gmres_its_inc += gr.iterations;
     timing_count(CNT_GMRES, gr.iterations);
+    timing_count_max(CNT_GMRES_MAX, gr.iterations);
     timing_count(CNT_NEWTON, 1);
     rc->newton_its_inc++;
     timing_start(PH_NEWMARK);

@@ -195,6 +195,11 @@ void timing_count(count_id c, double n)
   if (c >= 0 && c < CNT_COUNT && !off_master()) counters[c] += n;
 }
 
+void timing_count_max(count_id c, double n)
+{
+  if (c >= 0 && c < CNT_COUNT && !off_master() && n > counters[c]) counters[c] = n;
+}
+
 double timing_counter(count_id c) { return c >= 0 && c < CNT_COUNT ? counters[c] : 0.0; }
 
 /* accumulated time of p plus the part of a call still running; Total falls back to the
@@ -255,11 +260,11 @@ enum { G_MAT, G_GMRES, G_TOTAL, G_WAIT, G_THR_IMB, G_PRED, G_N };
 
 static const char *const count_json[CNT_COUNT] = {
   "steps", "newton_iterations", "gmres_iterations", "messages", "bytes", "cutbacks",
-  "amg_setups", "elem_evals"
+  "amg_setups", "elem_evals", "gmres_max_per_newton"
 };
 static const char *const count_text[CNT_COUNT] = {
   "steps", "Newton iterations", "GMRES iterations", "messages", "bytes", "cut-backs",
-  "AMG set-ups", "element evaluations"
+  "AMG set-ups", "element evaluations", "most GMRES iterations in one Newton iteration"
 };
 static int count_summed(int c) { return c == CNT_MESSAGES || c == CNT_BYTES || c == CNT_ELEM_EVALS; }
 
@@ -326,6 +331,9 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
   for (int c = 0; c < CNT_COUNT; c++)
     fprintf(out, "%s %s %.0f", c ? "," : "", count_text[c], R->cnt[c]);
   fprintf(out, " (messages, bytes, element evaluations summed over ranks)\n");
+  if (R->cnt[CNT_NEWTON] > 0)
+    fprintf(out, "GMRES iterations per Newton iteration: mean %.1f, max %.0f\n",
+            R->cnt[CNT_GMRES] / R->cnt[CNT_NEWTON], R->cnt[CNT_GMRES_MAX]);
 
   /* per rank: element phase, thread imbalance, measured vs predicted share */
   double mat_sum = 0;
@@ -443,6 +451,8 @@ static int write_json(const char *path, const timing_info *info, const reduced *
     fprintf(f, "%s\"%s\": ", c ? ", " : "", count_json[c]);
     json_num(f, R->cnt[c]);
   }
+  fputs(", \"gmres_per_newton_mean\": ", f);
+  json_num(f, R->cnt[CNT_NEWTON] > 0 ? R->cnt[CNT_GMRES] / R->cnt[CNT_NEWTON] : 0.0);
   fputs("},\n  \"per_rank\": [", f);
   double mat_sum = 0;
   for (int r = 0; r < P; r++) mat_sum += R->g[r * G_N + G_MAT];

@@ -41,7 +41,9 @@ typedef enum {
 
 typedef enum {
   CNT_STEPS = 0, CNT_NEWTON, CNT_GMRES, CNT_MESSAGES, CNT_BYTES, CNT_CUTBACKS,
-  CNT_AMG_SETUPS, CNT_ELEM_EVALS, CNT_COUNT
+  CNT_AMG_SETUPS, CNT_ELEM_EVALS,
+  CNT_GMRES_MAX,       /* most GMRES iterations of one Newton solve (a maximum, not a sum) */
+  CNT_COUNT
 } count_id;
 
 const char *timing_phase_name(phase_id p);   /* "FE model setup", ... */
@@ -53,6 +55,7 @@ void timing_stop(phase_id p);                /* must match the innermost started
 void timing_wait_begin(void);                /* entering an MPI wait (not compute) */
 void timing_wait_end(void);
 void timing_count(count_id c, double n);
+void timing_count_max(count_id c, double n);   /* counter = max(counter, n) */
 double timing_counter(count_id c);
 double timing_cpu(phase_id p);               /* this rank's CPU seconds so far */
 double timing_wall(phase_id p);

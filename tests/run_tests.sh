@@ -5,6 +5,7 @@
 #             the test runs once as a plain process.
 #   scripts   tests/tNNN_name.sh, run with PARASOL=build/parasol and BUILD in the environment.
 # Tests are silent on pass; on failure their output is shown. TESTS="t0*" narrows the set.
+# SERIAL_ONLY=1 runs only the C tests without an NP header (the sanitizer pass in CI).
 BUILD=${BUILD:-build}
 export PARASOL="$PWD/$BUILD/parasol" BUILD
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -31,12 +32,14 @@ for src in tests/$pattern.c; do
   nps=$(sed -n 's|^/\* *NP: *\([0-9 ]*\) *\*/.*|\1|p' "$src" | head -1)
   if [ -z "$nps" ]; then
     run_one "$base" "$bin"
+  elif [ -n "${SERIAL_ONLY:-}" ]; then
+    continue
   else
     for np in $nps; do run_one "$base[np=$np]" mpirun --oversubscribe -np "$np" "$bin"; done
   fi
 done
 for sh in tests/$pattern.sh; do
-  [ -f "$sh" ] || continue
+  [ -f "$sh" ] && [ -z "${SERIAL_ONLY:-}" ] || continue
   run_one "$(basename "$sh" .sh)" sh "$sh"
 done
 echo "$pass passed, $fail failed"
