@@ -588,8 +588,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     /* history: model-level and step-level requests */
     int np = st->nprint + m->nprint;
     node_print *pr = ps_malloc((size_t)(np + 1) * sizeof *pr);
-    memcpy(pr, m->prints, (size_t)m->nprint * sizeof *pr);
-    memcpy(pr + m->nprint, st->prints, (size_t)st->nprint * sizeof *pr);
+    if (m->nprint) memcpy(pr, m->prints, (size_t)m->nprint * sizeof *pr);
+    if (st->nprint) memcpy(pr + m->nprint, st->prints, (size_t)st->nprint * sizeof *pr);
     timing_start(PH_IO);
     if (resuming && rc->rank == 0) err = history_truncate(m, pr, np, o->outdir, rs.hist_bytes);
     MPI_Bcast(&err, 1, MPI_INT, 0, comm);
