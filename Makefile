@@ -65,9 +65,10 @@ demo: deps
 	$(MAKE) $(PARASOL)
 	sh tools/demo.sh $(PARASOL)
 
+# ASan: leak checking off (Open MPI's unloaded components leak at exit; see .ci/run)
 test: deps
 	$(MAKE) all
-	BUILD=$(BUILD) sh tests/run_tests.sh
+	$(if $(filter 1,$(ASAN)),ASAN_OPTIONS=detect_leaks=0) BUILD=$(BUILD) sh tests/run_tests.sh
 
 experiments: all
 	@for d in experiments/*/; do [ -x $$d/run.sh ] && echo "== $$d" && $$d/run.sh; done; true

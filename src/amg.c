@@ -28,6 +28,13 @@
 #include <HYPRE_utilities.h>
 
 #include <limits.h>
+#include <math.h>
+
+/* hypre's SuperLU_dist wrapper (built with HYPRE_USING_DSUPERLU; _hypre_parcsr_ls.h has these
+ * with the internal type names, which are the same pointers) */
+HYPRE_Int hypre_SLUDistSetup(HYPRE_Solver *solver, HYPRE_ParCSRMatrix A, HYPRE_Int print_level);
+HYPRE_Int hypre_SLUDistSolve(void *solver, HYPRE_ParVector b, HYPRE_ParVector x);
+HYPRE_Int hypre_SLUDistDestroy(void *solver);
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -65,29 +72,64 @@ struct amg {
   HYPRE_IJMatrix Aop, Apc;  /* current values (matvec) / frozen at set-up (preconditioner) */
   int op_current, assembled;
   HYPRE_Solver solver;
+  int skind;                /* the kind `solver` was built as (opts.kind at set-up) */
+  real *binv;               /* AMG_KIND_BJACOBI: 9 per owned node, inverse diagonal blocks */
   HYPRE_IJVector vb, vx;
   HYPRE_ParVector pb, px;
   real *zero;
-  int setups, base_its;
+  int setups, base_its, dump_rhs;
   double setup_s;
 };
 
 /* ---------- options ---------- */
 
+static int env_int(const char *name, int *v)
+{
+  const char *s = getenv(name);
+  if (!s || !*s) return 0;
+  *v = atoi(s);
+  return 1;
+}
+
 void amg_opts_default(amg_opts *o)
 {
-  *o = (amg_opts){AMG_COARSEN_NODAL, 4, 0.5, 8, 10, 6, 4, 0, 2.0, 5, 60};
+  *o = (amg_opts){AMG_COARSEN_NODAL, 4, 0.5, 8, 10, 6, 4, 0, 2.0, 5, 60,
+                  AMG_KIND_BOOMER, -1, -1, 1, 2, 0, 1, 1, 0, 0, AMG_REBUILD_RULE};
   const char *s;
   if ((s = getenv("PARASOL_AMG_COARSEN"))) {
     if (!strcasecmp(s, "unknown")) o->coarsen = AMG_COARSEN_UNKNOWN;
     else if (!strcasecmp(s, "nodal")) o->coarsen = AMG_COARSEN_NODAL;
   }
-  if ((s = getenv("PARASOL_AMG_NODAL"))) o->nodal_norm = atoi(s);
+  if ((s = getenv("PARASOL_AMG_KIND"))) {
+    if (!strcasecmp(s, "boomer") || !strcasecmp(s, "amg")) o->kind = AMG_KIND_BOOMER;
+    else if (!strcasecmp(s, "lu")) o->kind = AMG_KIND_LU;
+    else if (!strcasecmp(s, "ilu")) o->kind = AMG_KIND_ILU;
+    else if (!strcasecmp(s, "bjacobi")) o->kind = AMG_KIND_BJACOBI;
+  }
+  if ((s = getenv("PARASOL_AMG_REBUILD"))) {
+    if (!strcasecmp(s, "rule")) o->rebuild = AMG_REBUILD_RULE;
+    else if (!strcasecmp(s, "never")) o->rebuild = AMG_REBUILD_NEVER;
+    else if (!strcasecmp(s, "always")) o->rebuild = AMG_REBUILD_ALWAYS;
+  }
+  env_int("PARASOL_AMG_NODAL", &o->nodal_norm);
   if ((s = getenv("PARASOL_AMG_STRONG"))) o->strong = atof(s);
-  if ((s = getenv("PARASOL_AMG_RELAX"))) o->relax = atoi(s);
-  if ((s = getenv("PARASOL_AMG_AGG"))) o->agg_levels = atoi(s);
-  if ((s = getenv("PARASOL_AMG_PMAX"))) o->pmax = atoi(s);
-  if ((s = getenv("PARASOL_AMG_CAP"))) o->cap = atoi(s);
+  if ((s = getenv("PARASOL_AMG_GROW"))) o->grow = atof(s);
+  env_int("PARASOL_AMG_SLACK", &o->slack);
+  env_int("PARASOL_AMG_RELAX", &o->relax);
+  env_int("PARASOL_AMG_RELAX_DOWN", &o->relax_down);
+  env_int("PARASOL_AMG_RELAX_UP", &o->relax_up);
+  env_int("PARASOL_AMG_SWEEPS", &o->sweeps);
+  env_int("PARASOL_AMG_CHEBY", &o->cheby_order);
+  env_int("PARASOL_AMG_SMOOTH", &o->smooth_type);
+  env_int("PARASOL_AMG_SMOOTH_LEVELS", &o->smooth_levels);
+  env_int("PARASOL_AMG_CYCLE", &o->cycle_type);
+  env_int("PARASOL_AMG_CTYPE", &o->coarsen_type);
+  env_int("PARASOL_AMG_INTERP", &o->interp_type);
+  env_int("PARASOL_AMG_ILU_TYPE", &o->ilu_type);
+  env_int("PARASOL_AMG_ILU_LEVEL", &o->ilu_level);
+  env_int("PARASOL_AMG_AGG", &o->agg_levels);
+  env_int("PARASOL_AMG_PMAX", &o->pmax);
+  env_int("PARASOL_AMG_CAP", &o->cap);
 }
 
 void amg_set_opts(amg *a, const amg_opts *o) { a->o = *o; }
@@ -201,6 +243,32 @@ static void vec_set(amg *a, HYPRE_IJVector v, const real *x)
 static void vec_get(amg *a, HYPRE_IJVector v, real *x)
 {
   if (a->n > 0) HYPRE_IJVectorGetValues(v, a->n, a->rows, x);
+}
+
+static void solver_destroy(amg *a)
+{
+  if (!a->solver) return;
+  switch (a->skind) {
+  case AMG_KIND_LU: hypre_SLUDistDestroy(a->solver); break;
+  case AMG_KIND_ILU: HYPRE_ILUDestroy(a->solver); break;
+  default: HYPRE_BoomerAMGDestroy(a->solver); break;
+  }
+  a->solver = NULL;
+}
+
+/* inverse of a 3x3 block (row-major); a singular block gets the identity */
+static void inv3(const real *A, real *X)
+{
+  real c00 = A[4] * A[8] - A[5] * A[7], c01 = A[5] * A[6] - A[3] * A[8], c02 = A[3] * A[7] - A[4] * A[6];
+  real det = A[0] * c00 + A[1] * c01 + A[2] * c02;
+  if (!(det != 0.0) || !isfinite(det)) {
+    for (int k = 0; k < 9; k++) X[k] = (k % 4 == 0);
+    return;
+  }
+  real id = 1.0 / det;
+  X[0] = c00 * id; X[1] = (A[2] * A[7] - A[1] * A[8]) * id; X[2] = (A[1] * A[5] - A[2] * A[4]) * id;
+  X[3] = c01 * id; X[4] = (A[0] * A[8] - A[2] * A[6]) * id; X[5] = (A[2] * A[3] - A[0] * A[5]) * id;
+  X[6] = c02 * id; X[7] = (A[1] * A[6] - A[0] * A[7]) * id; X[8] = (A[0] * A[4] - A[1] * A[3]) * id;
 }
 
 /* ---------- create / destroy ---------- */
@@ -435,7 +503,7 @@ void amg_destroy(amg **ap)
 {
   amg *a = *ap;
   if (!a) return;
-  if (a->solver) HYPRE_BoomerAMGDestroy(a->solver);
+  solver_destroy(a);
   if (a->Apc) HYPRE_IJMatrixDestroy(a->Apc);
   if (a->Aop) HYPRE_IJMatrixDestroy(a->Aop);
   HYPRE_IJVectorDestroy(a->vb);
@@ -447,7 +515,7 @@ void amg_destroy(amg **ap)
   free(a->hptr); free(a->hcol); free(a->hval); free(a->slot_blk);
   free(a->scnt); free(a->sdsp); free(a->rcnt); free(a->rdsp); free(a->sbuf); free(a->rbuf);
   free(a->rpos); free(a->fixl); free(a->ncols); free(a->dsz); free(a->osz); free(a->rows);
-  free(a->cols); free(a->pval); free(a->zero);
+  free(a->cols); free(a->pval); free(a->zero); free(a->binv);
   free(a);
   *ap = NULL;
 }
@@ -543,30 +611,63 @@ int amg_setup(amg *a)
   CHECK(a->assembled, PS_EINTERNAL, "amg_setup before amg_assemble");
   timing_start(PH_GMRES_AMG_SETUP);
   double t0 = MPI_Wtime();
-  if (a->solver) HYPRE_BoomerAMGDestroy(a->solver);
+  solver_destroy(a);
   if (a->Apc) HYPRE_IJMatrixDestroy(a->Apc);
-  ij_create(a, &a->Apc);
-  HYPRE_ParCSRMatrix A;
-  HYPRE_IJMatrixGetObject(a->Apc, (void **)&A);
-  HYPRE_BoomerAMGCreate(&a->solver);
-  HYPRE_Solver s = a->solver;
+  a->Apc = NULL;
   const amg_opts *o = &a->o;
-  const char *pl = getenv("PARASOL_AMG_PRINT");
-  HYPRE_BoomerAMGSetPrintLevel(s, pl ? atoi(pl) : 0);
-  HYPRE_BoomerAMGSetMaxIter(s, 1);
-  HYPRE_BoomerAMGSetTol(s, 0.0);
-  HYPRE_BoomerAMGSetNumFunctions(s, 3);
-  HYPRE_BoomerAMGSetNodal(s, o->coarsen == AMG_COARSEN_NODAL ? o->nodal_norm : 0);
-  HYPRE_BoomerAMGSetStrongThreshold(s, o->strong);
-  HYPRE_BoomerAMGSetCoarsenType(s, o->coarsen_type);
-  HYPRE_BoomerAMGSetInterpType(s, o->interp_type);
-  HYPRE_BoomerAMGSetPMaxElmts(s, o->pmax);
-  HYPRE_BoomerAMGSetAggNumLevels(s, o->agg_levels);
-  HYPRE_BoomerAMGSetRelaxType(s, o->relax);
-  HYPRE_BoomerAMGSetNumSweeps(s, 1);
-  HYPRE_BoomerAMGSetCycleRelaxType(s, 9, 3);  /* coarsest: Gaussian elimination */
-  HYPRE_ClearAllErrors();
-  int err = HYPRE_BoomerAMGSetup(s, A, a->pb, a->px);
+  a->skind = o->kind;
+  int err = 0;
+  if (o->kind == AMG_KIND_BJACOBI) {
+    if (!a->binv) a->binv = ps_malloc((size_t)(9 * a->nown + 1) * sizeof(real));
+    for (lidx l = 0; l < a->nown; l++) inv3(a->rval + 9 * (size_t)a->rdiag[l], a->binv + 9 * (size_t)l);
+  } else {
+    ij_create(a, &a->Apc);
+    HYPRE_ParCSRMatrix A;
+    HYPRE_IJMatrixGetObject(a->Apc, (void **)&A);
+    const char *pl = getenv("PARASOL_AMG_PRINT");
+    HYPRE_ClearAllErrors();
+    if (o->kind == AMG_KIND_LU) {
+      err = hypre_SLUDistSetup(&a->solver, A, pl ? atoi(pl) : 0);
+    } else if (o->kind == AMG_KIND_ILU) {
+      HYPRE_ILUCreate(&a->solver);
+      HYPRE_ILUSetType(a->solver, o->ilu_type);
+      HYPRE_ILUSetLevelOfFill(a->solver, o->ilu_level);
+      HYPRE_ILUSetMaxIter(a->solver, 1);
+      HYPRE_ILUSetTol(a->solver, 0.0);
+      HYPRE_ILUSetPrintLevel(a->solver, pl ? atoi(pl) : 0);
+      err = HYPRE_ILUSetup(a->solver, A, a->pb, a->px);
+    } else {
+      HYPRE_BoomerAMGCreate(&a->solver);
+      HYPRE_Solver s = a->solver;
+      HYPRE_BoomerAMGSetPrintLevel(s, pl ? atoi(pl) : 0);
+      HYPRE_BoomerAMGSetMaxIter(s, 1);
+      HYPRE_BoomerAMGSetTol(s, 0.0);
+      HYPRE_BoomerAMGSetNumFunctions(s, 3);
+      HYPRE_BoomerAMGSetNodal(s, o->coarsen == AMG_COARSEN_NODAL ? o->nodal_norm : 0);
+      HYPRE_BoomerAMGSetStrongThreshold(s, o->strong);
+      HYPRE_BoomerAMGSetCoarsenType(s, o->coarsen_type);
+      HYPRE_BoomerAMGSetInterpType(s, o->interp_type);
+      HYPRE_BoomerAMGSetPMaxElmts(s, o->pmax);
+      HYPRE_BoomerAMGSetAggNumLevels(s, o->agg_levels);
+      HYPRE_BoomerAMGSetCycleType(s, o->cycle_type);
+      HYPRE_BoomerAMGSetRelaxType(s, o->relax);
+      HYPRE_BoomerAMGSetNumSweeps(s, o->sweeps);
+      if (o->relax_down >= 0) HYPRE_BoomerAMGSetCycleRelaxType(s, o->relax_down, 1);
+      if (o->relax_up >= 0) HYPRE_BoomerAMGSetCycleRelaxType(s, o->relax_up, 2);
+      HYPRE_BoomerAMGSetCycleRelaxType(s, 9, 3);  /* coarsest: Gaussian elimination */
+      HYPRE_BoomerAMGSetCycleNumSweeps(s, 1, 3);
+      HYPRE_BoomerAMGSetChebyOrder(s, o->cheby_order);
+      if (o->smooth_type > 0) {
+        HYPRE_BoomerAMGSetSmoothType(s, o->smooth_type);
+        HYPRE_BoomerAMGSetSmoothNumLevels(s, o->smooth_levels);
+        HYPRE_BoomerAMGSetSmoothNumSweeps(s, o->sweeps);
+        if (o->smooth_type == 5) { HYPRE_BoomerAMGSetILUType(s, o->ilu_type); HYPRE_BoomerAMGSetILULevel(s, o->ilu_level); }
+        if (o->smooth_type == 6) { HYPRE_BoomerAMGSetDomainType(s, 2); HYPRE_BoomerAMGSetOverlap(s, 0);
+                                   HYPRE_BoomerAMGSetVariant(s, 0); HYPRE_BoomerAMGSetSchwarzRlxWeight(s, 1.0); }
+      }
+      err = HYPRE_BoomerAMGSetup(s, A, a->pb, a->px);
+    }
+  }
   a->setup_s += MPI_Wtime() - t0;
   a->setups++;
   a->base_its = -1;
@@ -575,28 +676,47 @@ int amg_setup(amg *a)
   int bad = err != 0 && !HYPRE_CheckError(err, HYPRE_ERROR_CONV), any;
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, a->comm);
   HYPRE_ClearAllErrors();
-  CHECK(!any, PS_ENUMERIC, "amg: BoomerAMG set-up failed (hypre error %d)", err);
+  CHECK(!any, PS_ENUMERIC, "amg: preconditioner set-up failed (hypre error %d)", err);
+  if (getenv("PARASOL_AMG_DUMP") && a->setups == atoi(getenv("PARASOL_AMG_DUMP")) && a->Apc) {
+    HYPRE_IJMatrixPrint(a->Apc, "amg_dump.A");
+    a->dump_rhs = 1;
+  }
   return PS_OK;
 }
 
 void amg_apply(void *ctx, const real *x, real *y)
 {
   amg *a = ctx;
-  if (!a->solver) {  /* no set-up yet: identity, rather than a crash */
+  if (a->setups == 0) {  /* no set-up yet: identity, rather than a crash */
     memcpy(y, x, (size_t)a->n * sizeof(real));
     return;
   }
+  if (a->skind == AMG_KIND_BJACOBI) {
+    for (lidx l = 0; l < a->nown; l++) {
+      const real *B = a->binv + 9 * (size_t)l, *v = x + 3 * (size_t)l;
+      real *w = y + 3 * (size_t)l;
+      w[0] = B[0] * v[0] + B[1] * v[1] + B[2] * v[2];
+      w[1] = B[3] * v[0] + B[4] * v[1] + B[5] * v[2];
+      w[2] = B[6] * v[0] + B[7] * v[1] + B[8] * v[2];
+    }
+    return;
+  }
   vec_set(a, a->vb, x);
+  if (a->dump_rhs) { HYPRE_IJVectorPrint(a->vb, "amg_dump.b"); a->dump_rhs = 0; }
   vec_set(a, a->vx, a->zero);
   HYPRE_ParCSRMatrix A;
   HYPRE_IJMatrixGetObject(a->Apc, (void **)&A);
-  HYPRE_BoomerAMGSolve(a->solver, A, a->pb, a->px);
+  if (a->skind == AMG_KIND_LU) hypre_SLUDistSolve(a->solver, a->pb, a->px);
+  else if (a->skind == AMG_KIND_ILU) HYPRE_ILUSolve(a->solver, A, a->pb, a->px);
+  else HYPRE_BoomerAMGSolve(a->solver, A, a->pb, a->px);
   vec_get(a, a->vx, y);
 }
 
 int amg_should_rebuild(amg *a, int its)
 {
-  if (!a->solver) return 1;
+  if (a->setups == 0) return 1;
+  if (a->o.rebuild == AMG_REBUILD_ALWAYS) return 1;
+  if (a->o.rebuild == AMG_REBUILD_NEVER) return 0;
   if (its < 0) return 0;
   /* a fresh hierarchy is as good as this one gets: its count is the baseline */
   if (a->base_its < 0) { a->base_its = its; return 0; }

@@ -39,7 +39,23 @@ typedef struct {
   real grow;          /* rebuild when its > grow * its right after the last set-up (default 2) */
   int slack;          /* ... and its > that baseline + slack (default 5) */
   int cap;            /* or when its > cap (default 60) */
+  /* added after the first measurements on the airbag (docs/SOLVER.md, "Tuning on the airbag") */
+  int kind;           /* AMG_KIND_*: what amg_setup builds and amg_apply applies (default BOOMER) */
+  int relax_down, relax_up;  /* hypre relax types of the down / up sweeps (-1: relax) */
+  int sweeps;         /* sweeps per level and direction (default 1) */
+  int cheby_order;    /* Chebyshev order when a relax type is 16 (default 2) */
+  int smooth_type;    /* hypre complex smoother (5 ILU, 6 Schwarz, 8 ParaSails, 9 Euclid; 0 none) */
+  int smooth_levels;  /* ... on this many finest levels (default 1) */
+  int cycle_type;     /* 1 V, 2 W (default 1) */
+  int ilu_type, ilu_level;   /* AMG_KIND_ILU: HYPRE_ILUSetType / SetLevelOfFill (default 0, 0) */
+  int rebuild;        /* AMG_REBUILD_*: the reuse rule (default RULE) */
 } amg_opts;
+
+/* kind: BoomerAMG V-cycle; SuperLU_dist LU through hypre (exact when fresh, a strong lagged
+ * preconditioner); hypre ILU(k); nodal 3x3 block Jacobi. */
+enum { AMG_KIND_BOOMER = 0, AMG_KIND_LU = 1, AMG_KIND_ILU = 2, AMG_KIND_BJACOBI = 3 };
+/* rebuild: amg_should_rebuild's rule (below), never after the first set-up, every solve */
+enum { AMG_REBUILD_RULE = 0, AMG_REBUILD_NEVER = 1, AMG_REBUILD_ALWAYS = 2 };
 
 /* Defaults above, then the environment: PARASOL_AMG_COARSEN=nodal|unknown,
  * PARASOL_AMG_STRONG=x, PARASOL_AMG_RELAX=n, PARASOL_AMG_NODAL=n (see docs/SOLVER.md). */
