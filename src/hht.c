@@ -298,9 +298,16 @@ static int newton(run_ctx *rc, real t1, real ramp)
   const real tol = rc->so.newton_tol;
   rc->newton_its_inc = 0;
   rc->gmres_its_inc = 0;
+  real prev_rel = HUGE_VAL;
+  int lazy = 0;
   for (int k = 0;; k++) {
+    /* Close to convergence (the last relative residual within 100 tol) the next
+     * evaluation is likely the last: compute forces only, and the element matrices only
+     * if another iteration is needed. */
+    if (lazy) lazy = 2;
+    else lazy = k > 0 && prev_rel <= 1e2 * tol;
     timing_start(PH_MATRICES);
-    int st = residual(rc, 1);
+    int st = residual(rc, lazy != 1);
     timing_stop(PH_MATRICES);
     timing_start(PH_CONVERGENCE);
     if (st != KERN_OK) { timing_stop(PH_CONVERGENCE); return st == KERN_INVERTED ? INC_ELEMENT : INC_NONFINITE; }
@@ -324,6 +331,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
                (k > 0 && rn <= tol * ref && dun <= tol * fmax(incn, 1e-300));
     if (conv) return INC_OK;
     if (k >= rc->so.max_iter) return INC_NEWTON;
+    prev_rel = rn / ref;
+    if (lazy == 1) { k--; continue; }   /* same iterate again, now with the matrices */
+    lazy = 0;
     /* nodal (mass, damping) diagonal of K_eff; element matrices are already stored */
     if (rc->dynamic) hht_nodal_diagonal(&rc->hp, n, rc->M, rc->C, rc->Dg);
     else memset(rc->Dg, 0, (size_t)n * sizeof(real));
