@@ -2,7 +2,7 @@
 # t420_parallel_serial: P = 1, 2, 3, 4 ranks (oversubscribed, 1 thread each) on a small airbag
 # (gen airbag --n 8, 10 steps, wrinkling), a coarse Hencky disc (gen hencky --n 4 --pressure 1000,
 # static) and a mixed cable-membrane-payload deck (4x4 M3D4 canopy, 4 lines of 3 T3D2 to a confluence,
-# a MASS payload; pressure, gravity, line drag), each with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12
+# a MASS payload; pressure, gravity, line drag: tests/t420_mixed.inp), each with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12
 # in its step, with --precond amg on 1-4 ranks and --precond jacobi on 1-3 ranks:
 #   - every node history agrees with the 1-rank run of the same preconditioner to 1e-9 relative
 #     (max |difference| over the whole history / max |u| of the history), same rows in the same order;
@@ -20,93 +20,10 @@ tight() { # deck -> deck with the tight solver line after each *STEP
   awk '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12" }' "$1"
 }
 
-mixed() {
-  cat <<'EOF'
-*HEADING
-mixed: canopy patch, 4 lines, payload
-*NODE, NSET=CANOPY
-EOF
-  for j in 0 1 2 3 4; do for i in 0 1 2 3 4; do
-    echo "$((1 + i + 5 * j)), $(awk -v i=$i 'BEGIN{print i/4}'), $(awk -v j=$j 'BEGIN{print j/4}'), 1"
-  done; done
-  cat <<'EOF'
-*NODE
-100, 0.5, 0.5, -1
-101, 0.3333333333333333, 0.3333333333333333, 0.3333333333333333
-102, 0.4166666666666667, 0.4166666666666667, -0.3333333333333333
-103, 0.6666666666666667, 0.3333333333333333, 0.3333333333333333
-104, 0.5833333333333333, 0.4166666666666667, -0.3333333333333333
-105, 0.3333333333333333, 0.6666666666666667, 0.3333333333333333
-106, 0.4166666666666667, 0.5833333333333333, -0.3333333333333333
-107, 0.6666666666666667, 0.6666666666666667, 0.3333333333333333
-108, 0.5833333333333333, 0.5833333333333333, -0.3333333333333333
-*ELEMENT, TYPE=M3D4, ELSET=CLOTH
-EOF
-  e=1
-  for j in 0 1 2 3; do for i in 0 1 2 3; do
-    n=$((1 + i + 5 * j)); echo "$e, $n, $((n + 1)), $((n + 6)), $((n + 5))"; e=$((e + 1))
-  done; done
-  cat <<'EOF'
-*ELEMENT, TYPE=T3D2, ELSET=LINES
-31, 1, 101
-32, 101, 102
-33, 102, 100
-34, 5, 103
-35, 103, 104
-36, 104, 100
-37, 21, 105
-38, 105, 106
-39, 106, 100
-40, 25, 107
-41, 107, 108
-42, 108, 100
-*ELEMENT, TYPE=MASS, ELSET=PAYLOAD
-50, 100
-*ELSET, ELSET=ALL
-CLOTH, LINES, PAYLOAD
-*NSET, NSET=CORNERS
-1, 5, 21, 25
-*NSET, NSET=MON
-13, 100, 102, 3
-*MATERIAL, NAME=NYLON
-*ELASTIC
-2e8, 0.3
-*DENSITY
-500
-*DAMPING, ALPHA=5
-*MATERIAL, NAME=KEVLAR
-*ELASTIC
-7e10, 0.3
-*DENSITY
-1440
-*NO COMPRESSION
-*DAMPING, ALPHA=5
-*MEMBRANE SECTION, ELSET=CLOTH, MATERIAL=NYLON
-1e-4
-*SOLID SECTION, ELSET=LINES, MATERIAL=KEVLAR
-1e-6
-*MASS, ELSET=PAYLOAD
-5
-*INITIAL CONDITIONS, TYPE=STRESS
-CLOTH, 1e4
-*BOUNDARY
-CORNERS, 1, 3
-*STEP, NLGEOM
-*DYNAMIC, ALPHA=-0.1
-1e-3, 0.01
-*DLOAD
-CLOTH, P, -50
-ALL, GRAV, 9.81, 0, 0, -1
-LINES, DRAG, 0.1, 0, 0, 5
-*NODE PRINT, NSET=MON, FREQUENCY=1
-U
-*END STEP
-EOF
-}
 
 "$PARASOL" gen airbag --n 8 --steps 10 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
 "$PARASOL" gen hencky --n 4 --pressure 1000 > "$dir/h.inp" || { echo "gen hencky failed"; exit 1; }
-mixed > "$dir/m.inp"
+cp "$(dirname "$0")/t420_mixed.inp" "$dir/m.inp" || exit 1
 for d in a h m; do tight "$dir/$d.inp" > "$dir/$d-tight.inp"; done
 
 # cmp_hist A B TOL: same rows, max |u_A - u_B| <= TOL * max |u_A|
