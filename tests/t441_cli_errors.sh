@@ -1,0 +1,46 @@
+#!/bin/sh
+# t441_cli_errors: command-line mistakes give exit 1, one clear "parasol: ..." message on stderr,
+# nothing on stdout that looks like a run, and no output directory (or no history in it):
+# unknown option, unknown command, option without its value, --threads 0, unknown --precond
+# name, unknown --forcing, an unknown PRECONDITIONER= in a deck (FILE:LINE: message), a missing
+# deck file, no deck, and an unwritable --out (under /proc, and under a regular file).
+PARASOL=${PARASOL:-build/parasol}
+dir=$(mktemp -d) || exit 1
+trap 'rm -rf "$dir"' EXIT
+fail=0
+err() { echo "t441_cli_errors: $*"; fail=1; }
+
+"$PARASOL" gen airbag --n 4 --steps 2 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
+awk '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, PRECONDITIONER=FOO" }' "$dir/a.inp" > "$dir/badpc.inp"
+line=$(grep -n 'PRECONDITIONER=FOO' "$dir/badpc.inp" | cut -d: -f1)
+touch "$dir/regular"
+
+# expect LABEL PATTERN OUTDIR args...: exit 1, stderr matches PATTERN (grep -E) on exactly one line
+expect() {
+  label=$1; pat=$2; out=$3; shift 3
+  timeout 20 "$PARASOL" "$@" > "$dir/stdout" 2> "$dir/stderr"
+  rc=$?
+  [ $rc -eq 1 ] || err "$label: exit $rc, want 1"
+  n=$(grep -c -E -e "$pat" "$dir/stderr")
+  [ "$n" = 1 ] || { err "$label: stderr has $n lines matching '$pat', want 1:"; sed 's/^/    /' "$dir/stderr" | head -5; }
+  grep -q "^parasol: " "$dir/stderr" || err "$label: message does not start with 'parasol: '"
+  grep -q "verification:\|Timing:" "$dir/stdout" && err "$label: stdout looks like a finished run"
+  if [ -n "$out" ] && [ -e "$out" ]; then
+    ls "$out"/history-*.csv > /dev/null 2>&1 && err "$label: $out holds a history"
+  fi
+}
+
+expect "unknown option" "unknown option '--bogus'" "$dir/o1" run "$dir/a.inp" --out "$dir/o1" --bogus
+expect "unknown command" "unknown command 'bogus'" "" bogus
+expect "--out without value" "--out needs a value" "" run "$dir/a.inp" --out
+expect "--threads 0" "--threads .*'0'" "$dir/o2" run "$dir/a.inp" --out "$dir/o2" --threads 0
+expect "unknown --precond" "unknown preconditioner 'foo'.*jacobi.*amg" "$dir/o3" run "$dir/a.inp" --out "$dir/o3" --precond foo
+expect "unknown --forcing" "unknown --forcing 'bogus'" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --forcing bogus
+expect "deck PRECONDITIONER=FOO" "badpc.inp:$line: PRECONDITIONER=FOO.*JACOBI.*AMG" "$dir/o5" run "$dir/badpc.inp" --out "$dir/o5"
+expect "missing deck" "$dir/none.inp: cannot open" "$dir/o6" run "$dir/none.inp" --out "$dir/o6"
+expect "no deck" "needs a deck" "" run
+expect "--out under /proc" "cannot write.*'/proc/parasol-t441'" "" run "$dir/a.inp" --out /proc/parasol-t441 --quiet
+expect "--out under a file" "cannot write.*regular/sub" "$dir/regular/sub" run "$dir/a.inp" --out "$dir/regular/sub" --quiet
+[ -f "$dir/regular" ] && [ ! -s "$dir/regular" ] || err "--out under a file: the file was changed"
+for o in o1 o2 o3 o4 o5 o6; do [ -e "$dir/$o" ] && err "an output directory $o was created for a failed start"; done
+exit $fail
