@@ -182,6 +182,16 @@ static int cable_elem(const elem_block *b, lidx i, const real *ue, const real *v
   return st;
 }
 
+/* The corner slots of a block with element matrices; payload blocks have none, so their
+ * corners are zeroed (they add nothing to a product) and NULL comes back. */
+static real *matrix_corners(ebe_ctx *e, const elem_block *b)
+{
+  real *corner = e->corner + 3 * (size_t)b->slot0;
+  if (b->type != ELEM_MASS) return corner;
+  memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real));
+  return NULL;
+}
+
 int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cvel,
                         int want_K, real *F)
 {
@@ -190,11 +200,8 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
   for (int t = 0; t < e->nthreads; t++) e->thread_cpu[t] = 0;
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
-    real *corner = e->corner + 3 * (size_t)b->slot0;
-    if (b->type == ELEM_MASS) {  /* nodal mass only: no element force */
-      memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real));
-      continue;
-    }
+    real *corner = matrix_corners(e, b);   /* payloads: nodal mass only, no element force */
+    if (!corner) continue;
     phase_id ph = b->type == ELEM_T3D2 ? PH_MAT_CABLE : PH_MAT_MEMBRANE;
     timing_start(ph);
     const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
@@ -234,9 +241,9 @@ void ebe_apply(ebe_ctx *e, const real *x, real *y)
   decomp *d = e->d;
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
-    real *corner = e->corner + 3 * (size_t)b->slot0;
+    real *corner = matrix_corners(e, b);
     const int nd = b->ndof;
-    if (b->type == ELEM_MASS) { memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real)); continue; }
+    if (!corner) continue;
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++) {
       real xe[KERN_MAX_DOF];
@@ -259,9 +266,9 @@ void ebe_diag(ebe_ctx *e, real *diag)
   decomp *d = e->d;
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
-    real *corner = e->corner + 3 * (size_t)b->slot0;
+    real *corner = matrix_corners(e, b);
     const int nd = b->ndof;
-    if (b->type == ELEM_MASS) { memset(corner, 0, (size_t)(3 * b->nelem) * sizeof(real)); continue; }
+    if (!corner) continue;
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
       for (int r = 0; r < nd; r++) corner[(size_t)i * nd + r] = b->K[(size_t)i * nd * nd + (size_t)r * nd + r];
