@@ -78,6 +78,7 @@ struct amg {
   HYPRE_ParVector pb, px;
   real *zero;
   int setups, base_its, dump_rhs;
+  int eager, probe, lagged;  /* reuse rule state (amg_should_rebuild) */
   double setup_s;
 };
 
@@ -93,8 +94,8 @@ static int env_int(const char *name, int *v)
 
 void amg_opts_default(amg_opts *o)
 {
-  *o = (amg_opts){AMG_COARSEN_NODAL, 4, 0.5, 8, 10, 6, 4, 0, 2.0, 5, 60,
-                  AMG_KIND_BOOMER, -1, -1, 1, 2, 0, 1, 1, 0, 0, AMG_REBUILD_RULE};
+  *o = (amg_opts){AMG_COARSEN_NODAL, 4, 0.5, 8, 10, 6, 4, 2, 2.0, 5, 60,
+                  AMG_KIND_BOOMER, 13, 14, 1, 2, 0, 1, 1, 0, 0, AMG_REBUILD_RULE};
   const char *s;
   if ((s = getenv("PARASOL_AMG_COARSEN"))) {
     if (!strcasecmp(s, "unknown")) o->coarsen = AMG_COARSEN_UNKNOWN;
@@ -115,7 +116,7 @@ void amg_opts_default(amg_opts *o)
   if ((s = getenv("PARASOL_AMG_STRONG"))) o->strong = atof(s);
   if ((s = getenv("PARASOL_AMG_GROW"))) o->grow = atof(s);
   env_int("PARASOL_AMG_SLACK", &o->slack);
-  env_int("PARASOL_AMG_RELAX", &o->relax);
+  if (env_int("PARASOL_AMG_RELAX", &o->relax)) o->relax_down = o->relax_up = -1;
   env_int("PARASOL_AMG_RELAX_DOWN", &o->relax_down);
   env_int("PARASOL_AMG_RELAX_UP", &o->relax_up);
   env_int("PARASOL_AMG_SWEEPS", &o->sweeps);
@@ -132,7 +133,15 @@ void amg_opts_default(amg_opts *o)
   env_int("PARASOL_AMG_CAP", &o->cap);
 }
 
-void amg_set_opts(amg *a, const amg_opts *o) { a->o = *o; }
+void amg_set_opts(amg *a, const amg_opts *o)
+{
+  a->o = *o;
+  a->eager = a->probe = a->lagged = 0;  /* new options: the reuse rule starts over */
+}
+
+/* eager reuse: keep a fresh hierarchy for one solve every AMG_PROBE set-ups
+ * (PARASOL_AMG_PROBE overrides) */
+#define AMG_PROBE 25
 
 /* ---------- library ---------- */
 
@@ -671,6 +680,7 @@ int amg_setup(amg *a)
   a->setup_s += MPI_Wtime() - t0;
   a->setups++;
   a->base_its = -1;
+  a->lagged = 0;
   timing_count(CNT_AMG_SETUPS, 1);
   timing_stop(PH_GMRES_AMG_SETUP);
   int bad = err != 0 && !HYPRE_CheckError(err, HYPRE_ERROR_CONV), any;
@@ -718,11 +728,23 @@ int amg_should_rebuild(amg *a, int its)
   if (a->o.rebuild == AMG_REBUILD_ALWAYS) return 1;
   if (a->o.rebuild == AMG_REBUILD_NEVER) return 0;
   if (its < 0) return 0;
-  /* a fresh hierarchy is as good as this one gets: its count is the baseline */
-  if (a->base_its < 0) { a->base_its = its; return 0; }
+  /* a fresh hierarchy is as good as this one gets: its count is the baseline. In eager
+   * mode (the last lagged hierarchy went stale after one solve) rebuild right away, but
+   * every AMG_PROBE-th time keep it for one solve to see whether lagging pays again. */
+  if (a->base_its < 0) {
+    a->base_its = its;
+    if (!a->eager) return 0;
+    const char *pe = getenv("PARASOL_AMG_PROBE");
+    if (++a->probe >= (pe ? atoi(pe) : AMG_PROBE)) { a->probe = 0; return 0; }
+    return 1;
+  }
   real lim = a->o.grow * a->base_its;
   if (lim < a->base_its + a->o.slack) lim = a->base_its + a->o.slack;
-  return its > lim || (its > a->o.cap && a->base_its <= a->o.cap);
+  int stale = its > lim || (its > a->o.cap && a->base_its <= a->o.cap);
+  /* stale after exactly one lagged solve: the matrix moves faster than lagging pays */
+  a->eager = stale && a->lagged == 0;
+  a->lagged = stale ? 0 : a->lagged + 1;
+  return stale;
 }
 
 int amg_matvec(amg *a, const real *x, real *y)
