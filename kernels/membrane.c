@@ -46,26 +46,42 @@ frame_point(int nn, const real *X, const real *dx, const real *de, real *B1, rea
   return detJ;
 }
 
+/* Green-Lagrange strain (E11, E22, 2 E12) at a point from the frame derivatives B1, B2:
+ * F_alpha = R_alpha + H_alpha with R = dX/ds (orthonormal reference frame vectors) and
+ * H = du/ds, E = (R.H + H.R + H.H)/2. Computing |F|^2 - 1 instead would cancel ~16 digits
+ * against 1 and floor Newton's residual near 1e-10 on small strains. F1, F2 out. */
+static inline __attribute__((always_inline)) void
+strain_from_gradients(const int nn, const real *B1, const real *B2, const real *X, const real *u,
+                      real F1[3], real F2[3], real Ev[3])
+{
+  real H1[3] = {0, 0, 0}, H2[3] = {0, 0, 0}, R1[3] = {0, 0, 0}, R2[3] = {0, 0, 0};
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) {
+      H1[i] += B1[a] * u[3 * a + i]; H2[i] += B2[a] * u[3 * a + i];
+      R1[i] += B1[a] * X[3 * a + i]; R2[i] += B2[a] * X[3 * a + i];
+    }
+  for (int i = 0; i < 3; i++) { F1[i] = R1[i] + H1[i]; F2[i] = R2[i] + H2[i]; }
+  Ev[0] = R1[0] * H1[0] + R1[1] * H1[1] + R1[2] * H1[2] + 0.5 * (H1[0] * H1[0] + H1[1] * H1[1] + H1[2] * H1[2]);
+  Ev[1] = R2[0] * H2[0] + R2[1] * H2[1] + R2[2] * H2[2] + 0.5 * (H2[0] * H2[0] + H2[1] * H2[1] + H2[2] * H2[2]);
+  Ev[2] = R1[0] * H2[0] + R1[1] * H2[1] + R1[2] * H2[2] + H1[0] * R2[0] + H1[1] * R2[1] + H1[2] * R2[2] +
+          H1[0] * H2[0] + H1[1] * H2[1] + H1[2] * H2[2];
+}
+
 /* The optimized force/tangent, specialized by the compiler for each (nn, ng). */
 static inline __attribute__((always_inline)) int
 membrane_core(const int nn, const kernel_rule *rule, const real *X, const real *u,
               const membrane_sec *s, real sigma0, real *r, real *K, unsigned char *wstate)
 {
   const int nd = 3 * nn, ng = rule->ng;
-  real x[3 * KERN_MAX_NODES];
   if (!all_finite(nd, X, u)) return KERN_NONFINITE;
-  for (int i = 0; i < nd; i++) { x[i] = X[i] + u[i]; r[i] = 0; }
+  for (int i = 0; i < nd; i++) r[i] = 0;
   if (K) memset(K, 0, sizeof(real) * nd * nd);
   for (int g = 0; g < ng; g++) {
     real B1[KERN_MAX_NODES], B2[KERN_MAX_NODES];
     const real detJ = frame_point(nn, X, rule->dNxi + g * nn, rule->dNeta + g * nn, B1, B2);
     if (detJ == 0) return KERN_INVERTED;
-    real F1[3] = {0, 0, 0}, F2[3] = {0, 0, 0};
-    for (int a = 0; a < nn; a++)
-      for (int i = 0; i < 3; i++) { F1[i] += B1[a] * x[3 * a + i]; F2[i] += B2[a] * x[3 * a + i]; }
-    const real Ev[3] = {0.5 * (F1[0] * F1[0] + F1[1] * F1[1] + F1[2] * F1[2] - 1),
-                        0.5 * (F2[0] * F2[0] + F2[1] * F2[1] + F2[2] * F2[2] - 1),
-                        F1[0] * F2[0] + F1[1] * F2[1] + F1[2] * F2[2]};
+    real F1[3], F2[3], Ev[3];
+    strain_from_gradients(nn, B1, B2, X, u, F1, F2, Ev);
     real S[3], D[9];
     const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, K ? D : NULL);
     if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;
@@ -148,18 +164,12 @@ int membrane_stress_elem(int type, const real *X, const real *u, const membrane_
   if (!rule) return KERN_INVERTED;
   const int nn = rule->nn, nd = 3 * nn;
   if (!all_finite(nd, X, u)) return KERN_NONFINITE;
-  real x[3 * KERN_MAX_NODES];
-  for (int i = 0; i < nd; i++) x[i] = X[i] + u[i];
   for (int g = 0; g < rule->ng; g++) {
     real B1[KERN_MAX_NODES], B2[KERN_MAX_NODES];
     if (frame_point(nn, X, rule->dNxi + g * nn, rule->dNeta + g * nn, B1, B2) == 0)
       return KERN_INVERTED;
-    real F1[3] = {0, 0, 0}, F2[3] = {0, 0, 0};
-    for (int a = 0; a < nn; a++)
-      for (int i = 0; i < 3; i++) { F1[i] += B1[a] * x[3 * a + i]; F2[i] += B2[a] * x[3 * a + i]; }
-    const real Ev[3] = {0.5 * (F1[0] * F1[0] + F1[1] * F1[1] + F1[2] * F1[2] - 1),
-                        0.5 * (F2[0] * F2[0] + F2[1] * F2[1] + F2[2] * F2[2] - 1),
-                        F1[0] * F2[0] + F1[1] * F2[1] + F1[2] * F2[2]};
+    real F1[3], F2[3], Ev[3];
+    strain_from_gradients(nn, B1, B2, X, u, F1, F2, Ev);
     real S[3];
     const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, NULL);
     if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;
@@ -223,12 +233,15 @@ int membrane_force_elem_ref(int type, const real *X, const real *u, const membra
     real B[2][KERN_MAX_NODES];
     for (int a = 0; a < nn; a++)
       for (int al = 0; al < 2; al++) B[al][a] = dx[a] * Ji[0][al] + de[a] * Ji[1][al];
-    real F[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    /* F = R + H, E from displacement gradients (see strain_from_gradients) */
+    real F[2][3] = {{0, 0, 0}, {0, 0, 0}}, H[2][3] = {{0, 0, 0}, {0, 0, 0}}, R[2][3] = {{0, 0, 0}, {0, 0, 0}};
     for (int al = 0; al < 2; al++)
       for (int a = 0; a < nn; a++)
-        for (int i = 0; i < 3; i++) F[al][i] += B[al][a] * (X[3 * a + i] + u[3 * a + i]);
-    const real Ev[3] = {0.5 * (dot3(F[0], F[0]) - 1), 0.5 * (dot3(F[1], F[1]) - 1),
-                        dot3(F[0], F[1])};
+        for (int i = 0; i < 3; i++) { H[al][i] += B[al][a] * u[3 * a + i]; R[al][i] += B[al][a] * X[3 * a + i]; }
+    for (int al = 0; al < 2; al++)
+      for (int i = 0; i < 3; i++) F[al][i] = R[al][i] + H[al][i];
+    const real Ev[3] = {dot3(R[0], H[0]) + 0.5 * dot3(H[0], H[0]), dot3(R[1], H[1]) + 0.5 * dot3(H[1], H[1]),
+                        dot3(R[0], H[1]) + dot3(H[0], R[1]) + dot3(H[0], H[1])};
     real S[3], D[9];
     const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, D);
     if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;

@@ -32,9 +32,11 @@ int ebe_create(decomp *d, ebe_ctx **out)
   e->pe = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
   e->ce = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
   e->cv = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
+  e->fscale = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
     if (b->type == ELEM_MASS) continue;  /* payloads: nodal mass only, no element matrix */
+    e->fscale[bi] = ps_calloc((size_t)b->nelem + 1, sizeof(real));
     b->K = ps_calloc((size_t)b->nelem * b->ndof * b->ndof, sizeof(real));
     if (b->type <= ELEM_M3D9 && b->ms.wrinkle) b->wstate = ps_calloc((size_t)b->nelem * b->ngp, 1);
     if (b->type == ELEM_T3D2) b->slack = ps_calloc((size_t)b->nelem, sizeof(int));
@@ -58,6 +60,8 @@ void ebe_destroy(ebe_ctx **ep)
   ebe_ctx *e = *ep;
   if (!e) return;
   free_loads(e);
+  for (int bi = 0; bi < e->d->nblock; bi++) free(e->fscale[bi]);
+  free(e->fscale);
   free(e->pe); free(e->ce); free(e->cv); free(e->corner); free(e->thread_cpu);
   free(e);
   *ep = NULL;
@@ -146,17 +150,26 @@ static void elem_local(const elem_block *b, lidx i, const real *g, real *l)
 }
 
 /* One membrane element: internal force and tangent, minus pressure and its stiffness. */
+static real sumsq(const real *x, int n)
+{
+  real s = 0;
+  for (int k = 0; k < n; k++) s += x[k] * x[k];
+  return s;
+}
+
 static int membrane_elem(const elem_block *b, lidx i, const real *ue, real p, real wK,
-                         real *Fe, real *Ke)
+                         real *Fe, real *Ke, real *scale)
 {
   const real *Xe = b->X + (size_t)i * b->ndof;
   unsigned char *ws = b->wstate ? b->wstate + (size_t)i * b->ngp : NULL;
   int st = membrane_force_elem(b->type, Xe, ue, &b->ms, b->sigma0[i], Fe, Ke, ws);
   int nd = b->ndof;
+  *scale = sumsq(Fe, nd);
   if (p != 0.0) {
     real fp[KERN_MAX_DOF], Kl[KERN_MAX_DOF * KERN_MAX_DOF];
     int sp = pressure_force_elem(b->type, Xe, ue, p, fp, Ke ? Kl : NULL);
     if (sp > st) st = sp;
+    *scale += sumsq(fp, nd);
     for (int k = 0; k < nd; k++) Fe[k] -= fp[k];
     if (Ke) for (int k = 0; k < nd * nd; k++) Ke[k] += Kl[k];
   }
@@ -166,14 +179,16 @@ static int membrane_elem(const elem_block *b, lidx i, const real *ue, real p, re
 }
 
 static int cable_elem(const elem_block *b, lidx i, const real *ue, const real *ve, real c,
-                      const real *cvair, real wK, real cvel, real *Fe, real *Ke)
+                      const real *cvair, real wK, real cvel, real *Fe, real *Ke, real *scale)
 {
   const real *Xe = b->X + (size_t)i * 6;
   int st = cable_force_elem(Xe, ue, &b->cs, Fe, Ke, &b->slack[i]);
+  *scale = sumsq(Fe, 6);
   if (c != 0.0) {
     real fd[6], Cd[36], vair[3] = {cvair[0] / c, cvair[1] / c, cvair[2] / c};
     int sd = drag_force_elem(Xe, ve, c, vair, fd, Ke ? Cd : NULL);
     if (sd > st) st = sd;
+    *scale += sumsq(fd, 6);
     for (int k = 0; k < 6; k++) Fe[k] -= fd[k];
     if (Ke) for (int k = 0; k < 36; k++) Ke[k] += cvel * Cd[k];
   }
@@ -205,6 +220,7 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     phase_id ph = b->type == ELEM_T3D2 ? PH_MAT_CABLE : PH_MAT_MEMBRANE;
     timing_start(ph);
     const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
+    real *fs = e->fscale[bi];
     const int nd = b->ndof;
 #pragma omp parallel reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
     {
@@ -218,9 +234,9 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         if (b->type == ELEM_T3D2) {
           real c = ce ? ce[i] : 0.0;
           if (c != 0.0) elem_local(b, i, v, ve);
-          st = cable_elem(b, i, ue, ve, c, cv ? cv + 3 * i : NULL, wK, cvel, Fe, Ke);
+          st = cable_elem(b, i, ue, ve, c, cv ? cv + 3 * i : NULL, wK, cvel, Fe, Ke, &fs[i]);
         } else {
-          st = membrane_elem(b, i, ue, pe ? pe[i] : 0.0, wK, Fe, Ke);
+          st = membrane_elem(b, i, ue, pe ? pe[i] : 0.0, wK, Fe, Ke, &fs[i]);
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
@@ -234,6 +250,15 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
   timing_stop(PH_MAT_GATHER);
   timing_thread_cpu(e->nthreads, e->thread_cpu);
   return worst;
+}
+
+real ebe_force_scale2(const ebe_ctx *e)
+{
+  real s = 0;
+  for (int bi = 0; bi < e->d->nblock; bi++)
+    if (e->fscale[bi])
+      for (lidx i = 0; i < e->d->blocks[bi].nelem; i++) s += e->fscale[bi][i];
+  return s;
 }
 
 void ebe_apply(ebe_ctx *e, const real *x, real *y)

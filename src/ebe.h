@@ -25,6 +25,7 @@ typedef struct {
   int nload;
   ebe_load *loads;
   real **pe, **ce, **cv;  /* per block: pressure, drag coefficient, c*v_air per element (NULL: none) */
+  real **fscale;          /* per block, per element: |R_e|^2 + |P_e|^2 of the last force pass */
   int nthreads;
   double *thread_cpu;     /* per-thread CPU seconds in the element phase */
 } ebe_ctx;
@@ -44,6 +45,10 @@ void ebe_set_time(ebe_ctx *e, const model *m, real t, real ramp);
  * Returns KERN_OK or the worst kernel reason met on this rank. */
 int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cv,
                         int want_K, real *F);
+/* Force scale of the last ebe_force_for_elems on this rank: sum over elements of
+ * |R_e|^2 + |P_e|^2 (internal and element loads before they cancel), summed in element
+ * order so it is the same for any thread count. Newton's reference force uses it. */
+real ebe_force_scale2(const ebe_ctx *e);
 /* y = sum_e K_e x_e (element mode in, element mode out, ghosts are partial sums). */
 void ebe_apply(ebe_ctx *e, const real *x, real *y);
 /* diag = sum_e diag(K_e) (element mode, partial at ghosts). */

@@ -298,8 +298,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
   const real tol = rc->so.newton_tol;
   rc->newton_its_inc = 0;
   rc->gmres_its_inc = 0;
-  real prev_rel = HUGE_VAL;
-  int lazy = 0;
+  real prev_rel = HUGE_VAL, step_frac = 1.0;
+  int lazy = 0, backtracks = 0;
   for (int k = 0;; k++) {
     /* Close to convergence (the last relative residual within 100 tol) the next
      * evaluation is likely the last: compute forces only, and the element matrices only
@@ -313,10 +313,14 @@ static int newton(run_ctx *rc, real t1, real ramp)
     if (st != KERN_OK) { timing_stop(PH_CONVERGENCE); return st == KERN_INVERTED ? INC_ELEMENT : INC_NONFINITE; }
     real rn = norm2(rc, rc->G);
     if (k == 0) {
-      real pn = norm2(rc, rc->Pn), fn = 0;
-      for (lidx i = 0; i < n; i++) rc->gwork[i] = rc->fixed[i] ? 0.0 : rc->F[i];
-      fn = norm2(rc, rc->gwork);
-      ref = fmax(rn, fmax(pn, fn));
+      /* reference force: the residual at the predictor, the nodal loads, and the element
+       * forces before internal and external parts cancel (a pressure-loaded membrane at
+       * rest has R = P: their assembled difference is no scale at all) */
+      real pn = norm2(rc, rc->Pn), es = ebe_force_scale2(rc->e);
+      timing_start(PH_GMRES_REDUCE);
+      comm_allreduce_sum(rc->t, &es, 1);
+      timing_stop(PH_GMRES_REDUCE);
+      ref = fmax(rn, fmax(pn, (rc->dynamic ? 1.0 + rc->alpha : 1.0) * sqrt(es)));
       if (ref == 0) ref = 1;
     } else {
       for (lidx i = 0; i < n; i++) rc->gwork[i] = rc->u1[i] - rc->u0[i];
@@ -330,6 +334,21 @@ static int newton(run_ctx *rc, real t1, real ramp)
     int conv = rn <= 1e-3 * tol * ref || rn <= 1e-300 ||
                (k > 0 && rn <= tol * ref && dun <= tol * fmax(incn, 1e-300));
     if (conv) return INC_OK;
+    /* Backtracking: a Newton step that multiplied the residual (a flat membrane's first
+     * step overshoots by orders of magnitude) is halved, up to 6 times, until the
+     * residual is below what it was; the element matrices come with each trial. */
+    if (k > 0 && rn > 2.0 * prev_rel * ref && backtracks < 6 && lazy == 0) {
+      backtracks++;
+      step_frac *= 0.5;
+      timing_start(PH_NEWMARK);
+      for (lidx i = 0; i < n; i++) rc->u1[i] -= step_frac * rc->du[i];
+      kinematics(rc);
+      timing_stop(PH_NEWMARK);
+      k--;
+      continue;
+    }
+    step_frac = 1.0;
+    backtracks = 0;
     if (k >= rc->so.max_iter) return INC_NEWTON;
     prev_rel = rn / ref;
     if (lazy == 1) { k--; continue; }   /* same iterate again, now with the matrices */

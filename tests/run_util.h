@@ -75,7 +75,7 @@ static inline const char *ru_tmpdir(const char *tag)
   MPI_Comm_size(MPI_COMM_WORLD, &np);
   snprintf(dir, sizeof dir, "/tmp/parasol-test-%s-np%d", tag, np);
   if (ru_rank() == 0) {
-    char cmd[300];
+    char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf %s && mkdir -p %s", dir, dir);
     if (system(cmd) != 0) FAIL("cannot make %s", dir);
   }
