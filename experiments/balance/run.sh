@@ -4,6 +4,13 @@
 #   PARASOL=build/parasol  PARTS=2,4,8,16,32,64,128  OUT=experiments/balance/results
 #   CALIBRATE=1 (default) also times the kernels and repeats the table with measured costs.
 #   SCENE_ARGS="--key value ..." passes options to `parasol gen g12`; KEEP_DECK=1 keeps g12.inp.
+#   AIRBAG=1 (default) repeats the predicted table on `parasol gen airbag $AIRBAG_ARGS` (airbag-*.csv).
+#   MEASURE=1 (default): measured side — `parasol run --balance S --timing-json` on the G12
+#     (gen g12 $MEASURE_ARGS, default --steps 10: the study's timing) for S in MEASURE_STRATEGIES at
+#     P in MEASURE_PARTS (mpirun --oversubscribe, 1 thread per rank) plus one P = 1 reference:
+#     per-rank element-phase CPU -> measured imbalance, predicted-vs-measured share error,
+#     modelled speed-up (LATENCY, BANDWIDTH as in experiments/speedup) -> g12-runs.csv, g12-runs.png
+#     MEASURE_PARTS="2 4 8 16"  MEASURE_STRATEGIES="block metis weighted multi calibrated rcb sfc"
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -32,6 +39,70 @@ if [ "$CALIBRATE" = 1 ]; then
   "$PARASOL" partition "$OUT/g12.inp" --parts "$PARTS" --strategy all \
     --weights "$OUT/weights.txt" > "$OUT/g12-measured.txt"
   tables="builtin measured"
+fi
+
+# 3b. the airbag (all M3D4: cost and count balance coincide; edge cut and bytes differ)
+if [ "${AIRBAG:-1}" = 1 ]; then
+  # shellcheck disable=SC2086
+  "$PARASOL" gen airbag ${AIRBAG_ARGS:-} > "$OUT/airbag.inp"
+  "$PARASOL" partition "$OUT/airbag.inp" --parts "$PARTS" --strategy all --csv > "$OUT/airbag-builtin.csv"
+  rm -f "$OUT/airbag.inp"
+fi
+
+# 3c. measured: per-rank element-phase CPU of real runs (oversubscribed; CPU clocks)
+if [ "${MEASURE:-1}" = 1 ]; then
+  command -v jq >/dev/null 2>&1 || { [ "$(id -u)" = 0 ] && apt-get install -y jq >/dev/null 2>&1; } || true
+  command -v jq >/dev/null 2>&1 || { echo "run.sh: MEASURE=1 needs jq" >&2; exit 1; }
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
+  export OMPI_MCA_mpi_yield_when_idle=1
+  MEASURE_PARTS=${MEASURE_PARTS:-2 4 8 16}
+  MEASURE_STRATEGIES=${MEASURE_STRATEGIES:-block metis weighted multi calibrated rcb sfc}
+  LATENCY=${LATENCY:-1.5e-6}; BANDWIDTH=${BANDWIDTH:-1e10}
+  # shellcheck disable=SC2086
+  "$PARASOL" gen g12 ${MEASURE_ARGS:---steps 10} > "$OUT/g12-run.inp"
+  wopt=""; [ -f "$OUT/weights.txt" ] && wopt="--weights $OUT/weights.txt"
+  mrun() { # P strategy json
+    if [ "$1" = 1 ]; then set -- "$@"; "$PARASOL" run "$OUT/g12-run.inp" --out "$OUT/.run" --threads 1 --balance "$2" $wopt --quiet --timing-json "$3"
+    else mpirun --oversubscribe -np "$1" "$PARASOL" run "$OUT/g12-run.inp" --out "$OUT/.run" --threads 1 --balance "$2" $wopt --quiet --timing-json "$3"; fi
+  }
+  mrun 1 weighted "$OUT/.ref.json" > "$OUT/.log" 2>&1 || { cat "$OUT/.log" >&2; exit 1; }
+  ref=$(jq '.phases[] | select(.name == "Total") | .cpu_max' "$OUT/.ref.json")
+  echo "strategy,parts,predicted_imbalance,measured_imbalance,max_share_error_pct,mat_cpu_max_s,gmres_cpu_max_s,total_cpu_max_s,messages,bytes,allreduces,newton,gmres_its,t_model_s,speedup_model,ref_total_cpu_s,max_share_error_pct_of_mean" > "$OUT/g12-runs.csv"
+  for s in $MEASURE_STRATEGIES; do
+    case $s in calibrated) [ -n "$wopt" ] || { echo "run.sh: calibrated skipped (no weights: CALIBRATE=1)" >&2; continue; } ;; esac
+    for P in $MEASURE_PARTS; do
+      if ! mrun "$P" "$s" "$OUT/.m.json" > "$OUT/.log" 2>&1; then echo "run.sh: $s P=$P failed:" >&2; tail -3 "$OUT/.log" >&2; continue; fi
+      jq -r --arg s "$s" --argjson ref "$ref" --argjson lat "$LATENCY" --argjson bw "$BANDWIDTH" '
+        def ph(n): (.phases[] | select(.name == n));
+        .ranks as $P | .per_rank as $r | ($r | map(.matrices_cpu)) as $m | ($m | add / $P) as $avg |
+        ([$r[] | select(.predicted_share != null) | .predicted_share] | if length == $P then max * $P else null end) as $pimb |
+        ([$r[] | select(.predicted_share != null and .predicted_share > 0) | ((.measured_share - .predicted_share) / .predicted_share | fabs)] | if length > 0 then max * 100 else null end) as $err |
+        ([$r[] | select(.predicted_share != null) | ((.measured_share - .predicted_share) * $P | fabs)] | if length > 0 then max * 100 else null end) as $errm |
+        (ph("Allreduce of dots and norms").calls) as $ar |
+        ([range(0; 64) | select(pow(2; .) < $P)] | length) as $lg |
+        (ph("Total").cpu_max + (.counts.messages / $P) * $lat + (.counts.bytes / $P) / $bw + $ar * 2 * $lg * $lat) as $tm |
+        [$s, $P, $pimb, ($m | max) / $avg, $err, ($m | max), ph("GMRES solver").cpu_max, ph("Total").cpu_max,
+         .counts.messages, .counts.bytes, $ar, .counts.newton_iterations, .counts.gmres_iterations, $tm, $ref / $tm, $ref, $errm] | @csv'         "$OUT/.m.json" | tr -d '"' >> "$OUT/g12-runs.csv"
+      echo "  measured $s P=$P" >&2
+    done
+  done
+  rm -rf "$OUT/.run" "$OUT/.m.json" "$OUT/.ref.json" "$OUT/.log" "$OUT/g12-run.inp"
+  if command -v gnuplot >/dev/null 2>&1; then
+    ms=$(awk -F, 'NR > 1 && !seen[$1]++ { printf "%s ", $1 }' "$OUT/g12-runs.csv")
+    for s in $ms; do awk -F, -v s="$s" 'NR > 1 && $1 == s' "$OUT/g12-runs.csv" > "$OUT/.r-$s.dat"; done
+    {
+      echo "set terminal pngcairo size 1200,500 noenhanced; set output '$OUT/g12-runs.png'"
+      echo "set datafile separator ','; set logscale x 2; set grid; set key outside right; set multiplot layout 1,2"
+      echo "set xlabel 'ranks (oversubscribed)'; set ylabel 'element-phase CPU imbalance (max/avg)'; set title 'G12: measured (points) vs predicted (lines)'"
+      printf "plot "; sep=""
+      for s in $ms; do printf "%s'%s' using 2:4 with points pt 7 title '%s measured', '' using 2:3 with lines title '%s predicted'" "$sep" "$OUT/.r-$s.dat" "$s" "$s"; sep=", "; done; echo
+      echo "set ylabel 'modelled speed-up (CPU + lat/bw)'; set logscale y 2; set title 'G12: modelled cluster speed-up'"
+      printf "plot x title 'ideal' dt 2 lc rgb 'black'"
+      for s in $ms; do printf ", '%s' using 2:15 with linespoints title '%s'" "$OUT/.r-$s.dat" "$s"; done; echo
+      echo "unset multiplot"
+    } | gnuplot
+    rm -f "$OUT"/.r-*.dat
+  fi
 fi
 
 # 4. plots: one line per strategy, x = parts (log2)

@@ -23,14 +23,15 @@ while [ $# -gt 0 ]; do
     *) echo "run.sh: unknown option $1" >&2; exit 1 ;;
   esac
 done
+sfx=""; [ "$PRECOND" = amg ] || sfx="-$PRECOND"   # file names: speedup-SCENE[-PRECOND].*
 mkdir -p "$OUT"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 hdr="scene,ranks,wall_total_s,cpu_total_max_s,cpu_mat_max_s,cpu_gmres_max_s,messages,bytes,allreduces,newton,gmres_its,t_comm_model_s,t_mat_model_s,t_gmres_model_s,t_total_model_s,speedup_mat_model,speedup_gmres_model,speedup_total_model,speedup_wall_measured,load1"
-echo "$hdr" > "$OUT/speedup.csv"
+echo "$hdr" > "$OUT/speedup$sfx.csv"
 for scene in $SCENES; do
   case $scene in airbag) args=$AIRBAG_ARGS ;; g12) args=$G12_ARGS ;; *) echo "unknown scene $scene" >&2; exit 1 ;; esac
   # shellcheck disable=SC2086
   "$PARASOL" gen "$scene" $args > "$tmp/$scene.inp"
-  echo "$hdr" > "$OUT/speedup-$scene.csv"
+  echo "$hdr" > "$OUT/speedup-$scene$sfx.csv"
   for P in $RANKS; do
     j="$tmp/$scene-$P.json"
     prun "$P" 1 "$tmp/$scene.inp" --out "$tmp/o-$scene-$P" --balance "$BALANCE" --precond "$PRECOND" \
@@ -52,17 +53,17 @@ for scene in $SCENES; do
       sw = (P <= 2) ? sprintf("%.4f", w1 / $3) : ""
       printf "%s,%d,%.6f,%.6f,%.6f,%.6f,%d,%d,%d,%d,%d,%.6g,%.6f,%.6f,%.6f,%.4f,%.4f,%.4f,%s,%s\n",
         $1, P, $3, $4, $5, $6, $7, $8, $9, $10, $11, tc, tm, tg, tt, m1 / tm, g1 / tg, t1 / tt, sw, $12 }' \
-    "$tmp/$scene.raw" >> "$OUT/speedup-$scene.csv"
-  tail -n +2 "$OUT/speedup-$scene.csv" >> "$OUT/speedup.csv"
-  column -s, -t < "$OUT/speedup-$scene.csv" | cut -c1-400 >&2
+    "$tmp/$scene.raw" >> "$OUT/speedup-$scene$sfx.csv"
+  tail -n +2 "$OUT/speedup-$scene$sfx.csv" >> "$OUT/speedup$sfx.csv"
+  column -s, -t < "$OUT/speedup-$scene$sfx.csv" | cut -c1-400 >&2
   command -v gnuplot >/dev/null 2>&1 || continue
   gnuplot <<G
-set terminal pngcairo size 900,650 noenhanced; set output '$here/speedup-$scene.png'
+set terminal pngcairo size 900,650 noenhanced; set output '$here/speedup-$scene$sfx.png'
 set datafile separator ','; set logscale xy 2; set grid; set key top left
 set xlabel 'processors (ranks)'; set ylabel 'speed-up'
-set title '$scene ($args): modelled cluster speed-up (lat $LATENCY s, bw $BANDWIDTH B/s) and measured wall'
+set title '$scene ($args, $PRECOND): modelled cluster speed-up (lat $LATENCY s, bw $BANDWIDTH B/s) and measured wall'
 plot x title 'ideal' with lines dt 2 lc rgb 'black', \
-  '$OUT/speedup-$scene.csv' skip 1 using 2:16 with linespoints pt 6 title 'matrices generation (modelled)', \
+  '$OUT/speedup-$scene$sfx.csv' skip 1 using 2:16 with linespoints pt 6 title 'matrices generation (modelled)', \
   '' skip 1 using 2:17 with linespoints pt 8 title 'GMRES solver (modelled)', \
   '' skip 1 using 2:18 with linespoints pt 4 lw 2 title 'total (modelled)', \
   '' skip 1 using 2:(strlen(strcol(19)) > 0 ? column(19) : 1/0) with points pt 7 ps 2 lc rgb 'red' title 'total wall, measured on this machine (1-2 ranks)'
