@@ -700,7 +700,10 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       sum->final_residual = rc->last_res;
       timing_count(CNT_STEPS, 1);
       /* grow back after easy increments */
-      if (cut == 0 && rc->newton_its_inc <= (rc->so.max_iter + 3) / 4) easy++; else easy = 0;
+      /* easy: converged without a cut and with a quarter of the iteration budget to spare
+       * (a fast transient like the airbag needs ~14 of 20 at every increment: a stricter
+       * rule would leave it at the cut increment for good) */
+      if (cut == 0 && 4 * rc->newton_its_inc <= 3 * rc->so.max_iter) easy++; else easy = 0;
       if (cut > 0) dt = h;
       else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
       timing_start(PH_IO);

@@ -4,23 +4,27 @@
 #             runs it under mpirun on each of those rank counts (oversubscribed); without it
 #             the test runs once as a plain process.
 #   scripts   tests/tNNN_name.sh, run with PARASOL=build/parasol and BUILD in the environment.
-# Tests are silent on pass; on failure their output is shown. TESTS="t0*" narrows the set.
+# Tests are silent on pass; on failure their output is shown. Exit 77 means skipped (with
+# the reason as the last line), counted apart. TESTS="t0*" narrows the set.
 # SERIAL_ONLY=1 runs only the C tests without an NP header (the sanitizer pass in CI).
 BUILD=${BUILD:-build}
 export PARASOL="$PWD/$BUILD/parasol" BUILD
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 export OMP_WAIT_POLICY=PASSIVE OMPI_MCA_btl_vader_single_copy_mechanism=none
 pattern=${TESTS:-t*}
-pass=0; fail=0; failed=""
+pass=0; fail=0; skip=0; failed=""
 log=$(mktemp); trap 'rm -f "$log"' EXIT
 
 run_one() { # name, command...
   name=$1; shift
   t0=$(date +%s)
-  if timeout 300 "$@" >"$log" 2>&1; then
+  rc=0
+  timeout 300 "$@" >"$log" 2>&1 || rc=$?
+  if [ $rc -eq 0 ]; then
     pass=$((pass + 1)); printf '  ok    %-40s %3ss\n' "$name" $(( $(date +%s) - t0 ))
+  elif [ $rc -eq 77 ]; then
+    skip=$((skip + 1)); printf '  skip  %-40s %s\n' "$name" "$(tail -n 1 "$log")"
   else
-    rc=$?
     fail=$((fail + 1)); failed="$failed $name"
     printf '  FAIL  %-40s (exit %s)\n' "$name" "$rc"; sed 's/^/        /' "$log" | tail -40
   fi
@@ -42,5 +46,5 @@ for sh in tests/$pattern.sh; do
   [ -f "$sh" ] && [ -z "${SERIAL_ONLY:-}" ] || continue
   run_one "$(basename "$sh" .sh)" sh "$sh"
 done
-echo "$pass passed, $fail failed"
+echo "$pass passed, $fail failed, $skip skipped"
 [ "$fail" -eq 0 ] || { echo "failed:$failed"; exit 1; }

@@ -10,6 +10,12 @@
 # Slow: measured at ~20-35 CPU s per step on this machine at the time of writing (hours for 500
 # steps). T900_N / T900_STEPS override the mesh and step count, only to check the test itself.
 PARASOL=${PARASOL:-build/parasol}
+# The full run takes ~10 minutes on this 2-core machine (more than the whole suite may):
+# it runs when PARASOL_LONG_TESTS=1 (and with T900_N/T900_STEPS set, to check the test).
+if [ -z "${PARASOL_LONG_TESTS:-}${T900_N:-}${T900_STEPS:-}" ]; then
+  echo "skipped: the 500-step airbag takes ~10 min; run with PARASOL_LONG_TESTS=1"
+  exit 77
+fi
 N=${T900_N:-50}
 STEPS=${T900_STEPS:-500}
 dir=$(mktemp -d) || exit 1
