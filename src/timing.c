@@ -77,7 +77,6 @@ static const char *const names[PH_COUNT] = {
   [PH_GMRES_MATVEC] = "element-by-element products",
   [PH_GMRES_HALO] = "halo exchange",
   [PH_GMRES_REDUCE] = "Allreduce of dots and norms",
-  [PH_GMRES_ORTHO] = "Gram-Schmidt and vector updates",
   [PH_GMRES_PRECOND] = "preconditioner apply",
   [PH_GMRES_AMG_SETUP] = "AMG set-up",
 };
@@ -323,6 +322,8 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
   }
   double rows_cpu = 0, rows_wall = 0;
   for (int p = 0; p < PH_TOTAL; p++) { rows_cpu += R->vsum[V_CPU + p] / P; rows_wall += R->vsum[V_WALL + p] / P; }
+  fprintf(out, "GMRES time outside its sub-phases is Gram-Schmidt, vector updates and the small\n"
+               "least-squares problem (gmres.c stays free of timing calls).\n");
   fprintf(out, "Table 2 rows sum to %.1f%% of Total CPU and %.1f%% of Total wall (avg over ranks).\n",
           tot_cpu > 0 ? 100 * rows_cpu / tot_cpu : 0.0, tot_wall > 0 ? 100 * rows_wall / tot_wall : 0.0);
   fprintf(out, "CPU inside MPI waits (carved out above): min %.4f avg %.4f max %.4f s\n",

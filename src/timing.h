@@ -33,7 +33,6 @@ typedef enum {
   PH_GMRES_MATVEC,     /* under GMRES: element-by-element products */
   PH_GMRES_HALO,       /* under GMRES: localize/globalize */
   PH_GMRES_REDUCE,     /* under GMRES: Allreduce of dots and norms */
-  PH_GMRES_ORTHO,      /* under GMRES: Gram-Schmidt and vector updates */
   PH_GMRES_PRECOND,    /* under GMRES: preconditioner apply */
   PH_GMRES_AMG_SETUP,  /* under GMRES: AMG hierarchy set-up */
   PH_COUNT

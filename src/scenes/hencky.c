@@ -125,13 +125,13 @@ static int hencky_write(const double *v, FILE *out)
   hencky_grid g = {n * r, rings * r, v[H_CORE] * a, a};
   const gidx ncore = (gidx)(g.M + 1) * (g.M + 1), nnode = ncore + (gidx)4 * g.M * g.NR;
   const gidx ncell = (gidx)n * n + (gidx)4 * n * rings, nelem = type == 0 ? 2 * ncell : ncell;
-  char b[4][32];
+  char b[6][32];
 
   fprintf(out, "*HEADING\nparasol gen hencky: clamped circular membrane (Hencky), %s O-grid, %lld elements\n",
           hencky_types[type], (long long)nelem);
   fprintf(out, "** radius a = %s m, t = %s m, E = %s Pa, nu = %s, p = %s Pa: p a/(E t) = %s\n",
           scene_fmt(b[0], a), scene_fmt(b[1], t), scene_fmt(b[2], E), scene_fmt(b[3], v[H_NU]),
-          scene_fmt(b[0], p), scene_fmt(b[1], q));
+          scene_fmt(b[4], p), scene_fmt(b[5], q));
   fprintf(out, "** Hencky (nu = 0.3): w0 = 0.65344 a (p a/(E t))^(1/3) = %s m, here u3(CENTER) = -w0\n",
           scene_fmt(b[0], w0));
   fprintf(out, "** (normals +z, positive pressure acts against them). %lld nodes; core %dx%d cells,\n"
