@@ -241,7 +241,11 @@ static void step_setup(run_ctx *rc, int s)
     rc->cl_amp[rc->ncl++] = st->cloads[k].amp;
   }
   rc->so = model_solver_opts(m, s);
-  if (rc->o->precond != PRECOND_DEFAULT) rc->so.precond = rc->o->precond;
+  if (rc->o->precond != PRECOND_DEFAULT && rc->o->precond != rc->so.precond) {
+    rc->so.precond = rc->o->precond;
+    if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
+      rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;
+  }
 }
 
 /* ---------- one Newton solve for the increment t0 -> t0+dt ---------- */

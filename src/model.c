@@ -128,6 +128,10 @@ solver_opts model_solver_opts(const model *m, int s)
 #undef PICK
   o.precond = ss->precond != PRECOND_DEFAULT ? ss->precond
             : (ms->precond != PRECOND_DEFAULT ? ms->precond : def.precond);
+  /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
+   * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton
+   * count, 45 % fewer GMRES iterations). Jacobi legitimately needs ~10^3. */
+  if (ss->max_gmres < 0 && ms->max_gmres < 0 && o.precond == PRECOND_AMG) o.max_gmres = 200;
   return o;
 }
 

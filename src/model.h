@@ -136,7 +136,8 @@ gidx model_elem_index(const model *m, gidx id);
 real model_amplitude(const model *m, int amp, real t);
 
 /* Effective solver options of step s: the step's values, else the model's, else defaults
- * (Newton tol 1e-6, 20 iterations, GMRES tol 1e-6 relative, restart 30, 2000 iterations,
+ * (Newton tol 1e-6, 20 iterations, GMRES tol 1e-6 relative, restart 30, at most 2000 GMRES
+ * iterations with jacobi and 200 with amg,
  * preconditioner amg: measured ~100x fewer GMRES iterations than jacobi, docs/SOLVER.md). */
 solver_opts model_solver_opts(const model *m, int s);
 
