@@ -6,7 +6,7 @@
 #   scripts   tests/tNNN_name.sh, run with PARASOL=build/parasol and BUILD in the environment.
 # Tests are silent on pass; on failure their output is shown. Exit 77 means skipped (with
 # the reason as the last line), counted apart. TESTS="t0*" narrows the set.
-# SERIAL_ONLY=1 runs only the C tests without an NP header (the sanitizer pass in CI).
+# TEST_TIMEOUT (seconds, default 300) bounds each test. SERIAL_ONLY=1 runs only the C tests without an NP header (the sanitizer pass in CI).
 BUILD=${BUILD:-build}
 export PARASOL="$PWD/$BUILD/parasol" BUILD
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
@@ -19,7 +19,7 @@ run_one() { # name, command...
   name=$1; shift
   t0=$(date +%s)
   rc=0
-  timeout 300 "$@" >"$log" 2>&1 || rc=$?
+  timeout "${TEST_TIMEOUT:-300}" "$@" >"$log" 2>&1 || rc=$?
   if [ $rc -eq 0 ]; then
     pass=$((pass + 1)); printf '  ok    %-40s %3ss\n' "$name" $(( $(date +%s) - t0 ))
   elif [ $rc -eq 77 ]; then

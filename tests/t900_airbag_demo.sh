@@ -25,7 +25,8 @@ fail=0
 err() { echo "t900_airbag_demo: $*"; fail=1; }
 
 "$PARASOL" gen airbag --n "$N" --steps "$STEPS" > "$dir/airbag.inp" || { echo "gen airbag failed"; exit 1; }
-"$PARASOL" run "$dir/airbag.inp" --out "$dir/out" > "$dir/log" 2>&1
+# exactly what `make demo` runs: 2 ranks x 1 thread, Eisenstat-Walker forcing
+OMP_NUM_THREADS=1 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/airbag.inp" --out "$dir/out" --forcing ew > "$dir/log" 2>&1
 rc=$?
 [ $rc -eq 0 ] || { err "run exited $rc"; tail -5 "$dir/log"; exit 1; }
 grep -q "^verification: $STEPS increments" "$dir/log" || err "verification line: $(grep '^verification' "$dir/log")"
