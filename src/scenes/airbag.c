@@ -29,7 +29,7 @@ static const scene_opt airbag_opts[A_NOPT] = {
     [A_E] = {"E", OPT_REAL, 4.32e6 * SCENE_PSF, 0, HUGE_VAL, 1, 0, "Pa", "Young's modulus (4.32e6 lbf/ft^2)", NULL},
     [A_NU] = {"nu", OPT_REAL, 0.3, -1, 0.5, 1, 0, "", "Poisson ratio", NULL},
     [A_RHO] = {"density", OPT_REAL, 0.6 * SCENE_PCF, 0, HUGE_VAL, 1, 0, "kg/m^3", "mass density (0.6 lbm/ft^3)", NULL},
-    [A_DAMP] = {"damping", OPT_REAL, 200, 0, HUGE_VAL, 0, 0, "1/s", "mass-proportional damping d (C = d M)", NULL},
+    [A_DAMP] = {"damping", OPT_REAL, 2000, 0, HUGE_VAL, 0, 0, "1/s", "mass-proportional damping d (C = d M)", NULL},
     [A_WRINKLE] = {"wrinkle", OPT_INT, 1, 0, 1, 0, 0, "", "1: wrinkling (*NO COMPRESSION)", NULL},
     [A_PRESTRESS] = {"prestress", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "Pa", "isotropic initial membrane stress (0: none)", NULL},
     [A_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
