@@ -711,7 +711,9 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       if (cut > 0) dt = h;
       else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
       timing_start(PH_IO);
-      err = history_write(comm, m, &rc->hist, (int)inc, time_total + t, rc->u0, 0);
+      /* the last increment of a step is always printed: with cut-backs the increment count
+       * need not be a multiple of the frequency, and the final state must be there */
+      err = history_write(comm, m, &rc->hist, (int)inc, time_total + t, rc->u0, t >= T * (1 - 1e-12));
       if (!err && ofreq > 0 && (inc % ofreq == 0)) {
         comm_localize(rc->t, rc->v0, 3);
         err = write_frame(rc, time_total + t);

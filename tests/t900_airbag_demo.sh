@@ -7,16 +7,17 @@
 #   - the bag inflates outward and symmetrically at first: at the first printed time the top
 #     sheet's centre (the larger node id) has u3 > 0, the bottom's u3 < 0, equal to 1e-6;
 #   - the centre nodes move by more than 1 mm during the run.
-# Measured (make demo, 2 ranks, EW forcing): 1944 increments, 47 cut-backs, 16 min wall. After
-# the first ~3 ms the motion of the two centre nodes is no longer the study's steady symmetric
-# inflation: they flap, asymmetrically, by several cm (an open problem, see the issue notes), so
-# the test asserts symmetry only for the early inflation.
+# Measured (make demo, 2 ranks, EW forcing, damping 2000/s): 2096 increments, 95 cut-backs,
+# 19 min wall. After the first ~1 ms the two centre nodes are no longer the study's steady
+# symmetric inflation: the sheets overshoot, pass through each other (no contact) and flap by
+# 1-2 cm (an open problem, docs/SCENES.md), so the test asserts symmetry only for the early
+# inflation. Not part of `make test` or CI for its length: run it with PARASOL_LONG_TESTS=1.
 # T900_N / T900_STEPS override the mesh and step count, only to check the test itself.
 PARASOL=${PARASOL:-build/parasol}
-# The full run takes ~16 minutes on this 2-core machine (more than the whole suite may):
+# The full run takes ~19 minutes on this 2-core machine (more than the whole suite may):
 # it runs when PARASOL_LONG_TESTS=1 (and with T900_N/T900_STEPS set, to check the test).
 if [ -z "${PARASOL_LONG_TESTS:-}${T900_N:-}${T900_STEPS:-}" ]; then
-  echo "skipped: the 500-step airbag takes ~16 min on 2 cores; CI runs it (PARASOL_LONG_TESTS=1)"
+  echo "skipped: the 500-step airbag takes ~19 min on 2 cores; run with PARASOL_LONG_TESTS=1"
   exit 77
 fi
 N=${T900_N:-50}
