@@ -26,23 +26,7 @@ tight() { # deck -> deck with the tight solver line after each *STEP
 cp "$(dirname "$0")/t420_mixed.inp" "$dir/m.inp" || exit 1
 for d in a h m; do tight "$dir/$d.inp" > "$dir/$d-tight.inp"; done
 
-# cmp_hist A B TOL: same rows, max |u_A - u_B| <= TOL * max |u_A|
-cmp_hist() {
-  awk -F, -v tol="$3" '
-    FNR == 1 { next }
-    NR == FNR { t[FNR] = $1; n[FNR] = $2; u1[FNR] = $3; u2[FNR] = $4; u3[FNR] = $5; na = FNR
-                for (k = 3; k <= 5; k++) { a = $k < 0 ? -$k : $k; if (a > m) m = a }; next }
-    { nb = FNR
-      if (!(FNR in n) || n[FNR] != $2 || t[FNR] != $1) { printf "row %d: (%s, %s) vs (%s, %s)\n", FNR, t[FNR], n[FNR], $1, $2; bad = 1; exit }
-      d = u1[FNR] - $3; if (d < 0) d = -d; if (d > dm) dm = d
-      d = u2[FNR] - $4; if (d < 0) d = -d; if (d > dm) dm = d
-      d = u3[FNR] - $5; if (d < 0) d = -d; if (d > dm) dm = d }
-    END { if (bad) exit 1
-          if (na != nb) { printf "%d rows vs %d\n", na, nb; exit 1 }
-          if (na < 3) { printf "only %d rows\n", na; exit 1 }
-          if (!(m > 0)) { print "history never moves"; exit 1 }
-          if (dm > tol * m) { printf "max |du| %.3e = %.3e of max |u| %.3e\n", dm, dm / m, m; exit 1 } }' "$1" "$2"
-}
+. tests/hist_cmp.sh   # cmp_hist A B TOL
 newton() { sed -n 's/.*"newton_iterations": *\([0-9]*\).*/\1/p' "$1"; }
 
 for d in a h m; do
