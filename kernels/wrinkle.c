@@ -14,21 +14,28 @@
 #include <math.h>
 #include "kernel.h"
 
+/* The taut state (and the law without wrinkling): S = D E + sigma0 (1, 1, 0), Dt = D, with
+ * D's entries c, cs = c nu, cg = c (1 - nu)/2. */
+static inline int taut_point(const real Ev[3], real c, real cs, real cg, real sigma0, real S[3], real *Dt)
+{
+  S[0] = c * Ev[0] + cs * Ev[1] + sigma0;
+  S[1] = cs * Ev[0] + c * Ev[1] + sigma0;
+  S[2] = cg * Ev[2];
+  if (Dt) {
+    Dt[0] = c;  Dt[1] = cs; Dt[2] = 0;
+    Dt[3] = cs; Dt[4] = c;  Dt[5] = 0;
+    Dt[6] = 0;  Dt[7] = 0;  Dt[8] = cg;
+  }
+  return WRINKLE_TAUT;
+}
+
 int wrinkle_stress_point(const real Ev[3], real Emod, real nu, real sigma0, int wrinkle,
                          real S[3], real *Dt)
 {
   const real c = Emod / (1 - nu * nu);
   const real cs = c * nu, cg = c * 0.5 * (1 - nu);
   if (!wrinkle) {
-    S[0] = c * Ev[0] + cs * Ev[1] + sigma0;
-    S[1] = cs * Ev[0] + c * Ev[1] + sigma0;
-    S[2] = cg * Ev[2];
-    if (Dt) {
-      Dt[0] = c;  Dt[1] = cs; Dt[2] = 0;
-      Dt[3] = cs; Dt[4] = c;  Dt[5] = 0;
-      Dt[6] = 0;  Dt[7] = 0;  Dt[8] = cg;
-    }
-    return WRINKLE_TAUT;
+    return taut_point(Ev, c, cs, cg, sigma0, S, Dt);
   }
   const real e0 = Emod > 0 ? sigma0 * (1 - nu) / Emod : 0;
   const real a11 = Ev[0] + e0, a22 = Ev[1] + e0, a12 = 0.5 * Ev[2];
@@ -36,15 +43,7 @@ int wrinkle_stress_point(const real Ev[3], real Emod, real nu, real sigma0, int 
   const real R = sqrt(d * d + a12 * a12);
   const real l1 = m + R, l2 = m - R;
   if (l2 + nu * l1 > 0) { /* taut */
-    S[0] = c * Ev[0] + cs * Ev[1] + sigma0;
-    S[1] = cs * Ev[0] + c * Ev[1] + sigma0;
-    S[2] = cg * Ev[2];
-    if (Dt) {
-      Dt[0] = c;  Dt[1] = cs; Dt[2] = 0;
-      Dt[3] = cs; Dt[4] = c;  Dt[5] = 0;
-      Dt[6] = 0;  Dt[7] = 0;  Dt[8] = cg;
-    }
-    return WRINKLE_TAUT;
+    return taut_point(Ev, c, cs, cg, sigma0, S, Dt);
   }
   if (l1 <= 0) { /* slack */
     const real eta = WRINKLE_SLACK_ETA;
