@@ -11,6 +11,7 @@
 #include <string.h>
 #include "../src/error.h"
 #include "../src/run.h"
+#include "../src/scenes/scenes.h"
 
 #define FAIL(...) do { fprintf(stderr, "%s:%d: ", __FILE__, __LINE__); \
                        fprintf(stderr, __VA_ARGS__); fputc('\n', stderr); \
@@ -39,6 +40,15 @@ static inline int ru_run(const char *first, ...)
   va_end(ap);
   argv[argc] = NULL;
   return run_command(argc, argv);
+}
+
+/* Write the deck of scene `name` (default keys) to path; FAIL on any error. */
+static inline void ru_gen_scene(const char *name, const char *path)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) FAIL("cannot write %s", path);
+  if (scene_generate(name, 0, NULL, f) != 0) FAIL("gen %s: %s", name, ps_errmsg());
+  if (fclose(f) != 0) FAIL("cannot write %s", path);
 }
 
 typedef struct { int n; double *t; long long *node; double *u; } ru_hist;  /* u: 3 per row */

@@ -15,10 +15,7 @@ int main(int argc, char **argv)
   char path[512], out[512], hist[600];
   snprintf(path, sizeof path, "%s/catenary.inp", dir);
   snprintf(out, sizeof out, "%s/out", dir);
-  FILE *f = fopen(path, "w");
-  if (!f) FAIL("cannot write %s", path);
-  if (scene_generate("catenary", 0, NULL, f) != 0) FAIL("gen catenary: %s", ps_errmsg());
-  if (fclose(f) != 0) FAIL("cannot write %s", path);
+  ru_gen_scene("catenary", path);
 
   model m;
   if (deck_read(path, &m) != 0) FAIL("deck_read: %s", ps_errmsg());
