@@ -42,9 +42,10 @@ int balance_vertex_weights(const model *m, const balance_weights *w, idx_t *vwgt
 /* Element centroid (reference configuration). */
 void balance_elem_centroid(const model *m, gidx e, double c[3]);
 
-/* Move boundary elements from overloaded parts to lighter neighbouring parts while that
- * lowers the heaviest part's cost (weighted METIS leaves up to its 3 % tolerance; coarse
- * elements at 128 parts need a final greedy touch). */
+/* Move boundary elements from overloaded parts to lighter parts while that lowers the
+ * heaviest part's cost (weighted METIS leaves up to its tolerance; coarse elements at 128
+ * parts need more): path moves of one element per hop along the part graph, making room on
+ * a full target by shedding its lighter elements, then greedy single moves (refine.c). */
 void balance_refine(const model *m, const balance_weights *w, const idx_t *xadj,
                     const idx_t *adjncy, int nparts, int *part);
 

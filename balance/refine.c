@@ -10,6 +10,8 @@
 #define REFINE_SHED_PASSES 64
 #define REFINE_TOL 5e-3      /* parts within 0.5 % of the mean are left alone: chasing the
                                 last 0.5 % with cables shreds the cut */
+#define REFINE_ROOM_TOL 1e-2 /* room is made (lighter elements shed) only for a part more
+                                than 1 % over the mean: it costs cut edges */
 
 typedef struct { int a, b; gidx e; } refine_hop;   /* element e of part a borders part b */
 
@@ -106,9 +108,11 @@ static int refine_make_room(refine_ctx *c, int b, int p, double need, double ck,
  * search over the part graph whose hops are class-k elements of part a bordering part b;
  * shift one class-k element along each hop p -> ... -> t, so the parts in between keep their
  * cost, p loses ck and t gains it. The target t is the nearest part that stays <= lim with
- * the extra element; failing that, the nearest that can shed lighter elements to its other
- * neighbours to make that room (refine_make_room). lim runs up a ladder (the tolerance band,
- * then 1, 2, 4 … % over the mean, then just under cost[p]), so the heaviest part always
+ * the extra element; failing that, and only while p is more than REFINE_ROOM_TOL over the
+ * mean, the nearest that can shed lighter elements to its other neighbours to make that
+ * room (refine_make_room: 16 Q9 + 230 cables sitting at the mean beside a part of 18 Q9).
+ * lim runs up a ladder (the tolerance band, then 1, 2, 4 … 32 % over the mean, then just
+ * under cost[p], where t is the lightest reachable part), so the heaviest part always
  * falls and no other part rises to its old cost: the sorted part costs fall and the
  * iterations end. Returns 1 when it moved. */
 static int refine_path_class(refine_ctx *c, int p, int k, double ck)
@@ -154,7 +158,7 @@ static int refine_path_class(refine_ctx *c, int p, int k, double ck)
     int t = -1;
     for (int i = 1; i < tail && t < 0; i++)
       if (c->cost[queue[i]] + ck <= lim) t = queue[i];
-    for (int i = 1; i < tail && t < 0; i++) {
+    for (int i = 1; i < tail && t < 0 && c->cost[p] > c->avg * (1 + REFINE_ROOM_TOL); i++) {
       int b = queue[i];
       if (!lists) { refine_part_lists(c); lists = 1; }
       if (refine_make_room(c, b, p, c->cost[b] + ck - lim, ck, lim)) t = b;

@@ -2,7 +2,8 @@
 # run.sh: the balancing study — every strategy at 2..128 parts on the G12 scene, predicted
 # quality only (no solver run). Writes results/*.csv and results/*.png (gnuplot).
 #   PARASOL=build/parasol  PARTS=2,4,8,16,32,64,128  OUT=experiments/balance/results
-#   CALIBRATE=1 (default) also times the kernels and repeats the table with measured costs.
+#   CALIBRATE=1 (default) also times the kernels and repeats the table with measured costs;
+#   CALIBRATE=reuse does the same with the weights.txt already in OUT (no re-timing).
 #   SCENE_ARGS="--key value ..." passes options to `parasol gen g12`; KEEP_DECK=1 keeps g12.inp.
 #   AIRBAG=1 (default) repeats the predicted table on `parasol gen airbag $AIRBAG_ARGS` (airbag-*.csv).
 #   MEASURE=1 (default): measured side — `parasol run --balance S --timing-json` on the G12
@@ -31,9 +32,13 @@ mkdir -p "$OUT"
 "$PARASOL" partition "$OUT/g12.inp" --parts "$PARTS" --strategy all > "$OUT/g12-builtin.txt"
 tables="builtin"
 
-# 3. the same with this machine's measured costs (weighted and calibrated then agree)
-if [ "$CALIBRATE" = 1 ]; then
-  "$PARASOL" calibrate --out "$OUT/weights.txt" > "$OUT/calibrate.txt"
+# 3. the same with this machine's measured costs (weighted and calibrated then agree);
+#    CALIBRATE=reuse keeps the weights.txt already in $OUT (a rerun that must not re-time)
+if [ "$CALIBRATE" = reuse ] && [ ! -f "$OUT/weights.txt" ]; then
+  echo "run.sh: CALIBRATE=reuse needs $OUT/weights.txt" >&2; exit 1
+fi
+if [ "$CALIBRATE" = 1 ] || [ "$CALIBRATE" = reuse ]; then
+  [ "$CALIBRATE" = reuse ] || "$PARASOL" calibrate --out "$OUT/weights.txt" > "$OUT/calibrate.txt"
   "$PARASOL" partition "$OUT/g12.inp" --parts "$PARTS" --strategy all --csv \
     --weights "$OUT/weights.txt" > "$OUT/g12-measured.csv"
   "$PARASOL" partition "$OUT/g12.inp" --parts "$PARTS" --strategy all \
