@@ -26,6 +26,33 @@ typedef struct {
 
 static int rank_of(void) { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
 
+/* Can a file be written at path? An existing file must be writable, a new one needs a
+ * writable directory. Checked before the run so that a long run does not end in a
+ * "cannot write" (nothing is created here). */
+static int writable_path(const char *path)
+{
+  if (access(path, F_OK) == 0) return access(path, W_OK) == 0;
+  char dir[4096];
+  snprintf(dir, sizeof dir, "%s", path);
+  char *slash = strrchr(dir, '/');
+  if (!slash) return access(".", W_OK | X_OK) == 0;
+  if (slash == dir) slash[1] = '\0'; else *slash = '\0';
+  return access(dir, W_OK | X_OK) == 0;
+}
+
+/* Ranks of this job on this node (MPI_COMM_TYPE_SHARED): what the topology summary and
+ * the oversubscription warning must compare with the node's cores. */
+static int ranks_on_node(MPI_Comm comm)
+{
+  MPI_Comm node;
+  int n = 1;
+  if (MPI_Comm_split_type(comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node) == MPI_SUCCESS) {
+    MPI_Comm_size(node, &n);
+    MPI_Comm_free(&node);
+  }
+  return n;
+}
+
 /* Every rank parses the same argv, so every rank reaches the same verdict. */
 static int parse_int(const char *opt, const char *v, int lo, int *out)
 {
@@ -116,6 +143,12 @@ int run_command(int argc, char **argv)
   run_args a;
   int st = parse_run(argc, argv, &a);
   if (st) return st;
+  if (a.timing_json) {
+    int ok = rank == 0 ? writable_path(a.timing_json) : 1;
+    MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+    if (!ok) return ps_error(PS_EINPUT, "--timing-json %s: cannot be written (missing or read-only directory, or read-only file)", a.timing_json);
+  }
+  const int node_ranks = ranks_on_node(comm);
   topo *tp = NULL;
   if (topo_create(&tp, NULL) != PS_OK) tp = NULL;   /* no topology: carry on unbound */
   int nthreads = a.threads > 0 ? a.threads : (tp ? topo_default_threads(tp) : 1);
@@ -124,8 +157,8 @@ int run_command(int argc, char **argv)
   int bound = 0;
   if (tp) {
     if (a.bind) bound = topo_bind_threads(tp, nthreads, bindnote, sizeof bindnote) > 0;
-    topo_summary(tp, nranks, nthreads, bound, topoline, sizeof topoline);
-    topo_warning(tp, nranks, nthreads, warn, sizeof warn);
+    topo_summary(tp, node_ranks, nthreads, bound, topoline, sizeof topoline);
+    topo_warning(tp, node_ranks, nthreads, warn, sizeof warn);
     topo_destroy(&tp);
   }
 

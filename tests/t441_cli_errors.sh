@@ -3,7 +3,8 @@
 # nothing on stdout that looks like a run, and no output directory (or no history in it):
 # unknown option, unknown command, option without its value, --threads 0, unknown --precond
 # name, unknown --forcing, an unknown PRECONDITIONER= in a deck (FILE:LINE: message), a missing
-# deck file, no deck, and an unwritable --out (under /proc, and under a regular file).
+# deck file, no deck, an unwritable --out (under /proc, and under a regular file), and an
+# unwritable --timing-json (missing directory, under a regular file): refused before the run.
 PARASOL=${PARASOL:-build/parasol}
 dir=$(mktemp -d) || exit 1
 trap 'rm -rf "$dir"' EXIT
@@ -41,6 +42,10 @@ expect "missing deck" "$dir/none.inp: cannot open" "$dir/o6" run "$dir/none.inp"
 expect "no deck" "needs a deck" "" run
 expect "--out under /proc" "cannot write.*'/proc/parasol-t441'" "" run "$dir/a.inp" --out /proc/parasol-t441 --quiet
 expect "--out under a file" "cannot write.*regular/sub" "$dir/regular/sub" run "$dir/a.inp" --out "$dir/regular/sub" --quiet
+expect "--timing-json in a missing directory" "timing-json $dir/nodir/t.json: cannot be written" "$dir/o7" \
+  run "$dir/a.inp" --out "$dir/o7" --timing-json "$dir/nodir/t.json"
+expect "--timing-json under a file" "timing-json $dir/regular/t.json: cannot be written" "$dir/o8" \
+  run "$dir/a.inp" --out "$dir/o8" --timing-json "$dir/regular/t.json"
 [ -f "$dir/regular" ] && [ ! -s "$dir/regular" ] || err "--out under a file: the file was changed"
-for o in o1 o2 o3 o4 o5 o6; do [ -e "$dir/$o" ] && err "an output directory $o was created for a failed start"; done
+for o in o1 o2 o3 o4 o5 o6 o7 o8; do [ -e "$dir/$o" ] && err "an output directory $o was created for a failed start"; done
 exit $fail
