@@ -35,7 +35,7 @@ typedef struct {
   double avg;
   /* scratch */
   int *prev, *queue;
-  gidx *via, *hptr, *pptr, *plist, *undo_e;
+  gidx *via, *hptr, *pptr, *pcur, *plist, *undo_e;
   int *undo_from;
   refine_hop *hop;
   size_t hcap;
@@ -56,8 +56,8 @@ static void refine_part_lists(refine_ctx *c)
   for (int r = 0; r <= c->nparts; r++) c->pptr[r] = 0;
   for (gidx e = 0; e < ne; e++) c->pptr[c->part[e] + 1]++;
   for (int r = 0; r < c->nparts; r++) c->pptr[r + 1] += c->pptr[r];
-  for (int r = 0; r < c->nparts; r++) c->hptr[r] = c->pptr[r];   /* hptr as a cursor */
-  for (gidx e = 0; e < ne; e++) c->plist[c->hptr[c->part[e]]++] = e;
+  for (int r = 0; r < c->nparts; r++) c->pcur[r] = c->pptr[r];
+  for (gidx e = 0; e < ne; e++) c->plist[c->pcur[c->part[e]]++] = e;
 }
 
 /* Make room on part b: move elements lighter than ck from b to a neighbouring part q (never
@@ -258,7 +258,7 @@ void balance_refine(const model *m, const balance_weights *w, const idx_t *xadj,
     .count = count, .ce = ce, .cls = cls, .avg = total / nparts,
     .prev = ps_malloc(np * sizeof(int)), .queue = ps_malloc(np * sizeof(int)),
     .via = ps_malloc(np * sizeof(gidx)), .hptr = ps_malloc((np + 1) * sizeof(gidx)),
-    .pptr = ps_malloc((np + 1) * sizeof(gidx)), .plist = ps_malloc((size_t)ne * sizeof(gidx)),
+    .pptr = ps_malloc((np + 1) * sizeof(gidx)), .pcur = ps_malloc(np * sizeof(gidx)), .plist = ps_malloc((size_t)ne * sizeof(gidx)),
     .undo_e = ps_malloc((size_t)ne * sizeof(gidx)), .undo_from = ps_malloc((size_t)ne * sizeof(int)),
     .hcap = 1024,
   };
@@ -266,7 +266,7 @@ void balance_refine(const model *m, const balance_weights *w, const idx_t *xadj,
   double hi = c.avg * (1 + REFINE_TOL);
   for (int round = 0; round < REFINE_MAX_ROUNDS; round++)
     if (refine_paths(&c, hi) + refine_greedy(&c, hi) == 0) break;
-  free(c.prev); free(c.queue); free(c.via); free(c.hptr); free(c.pptr); free(c.plist);
+  free(c.prev); free(c.queue); free(c.via); free(c.hptr); free(c.pptr); free(c.pcur); free(c.plist);
   free(c.undo_e); free(c.undo_from); free(c.hop);
   free(cost); free(ce); free(count); free(cls);
 }
