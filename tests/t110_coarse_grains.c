@@ -4,8 +4,11 @@
  * the ones the cable-carrying parts trade for cables), under the built-in costs, issue 5's
  * calibrated costs (M3D9 8139 ns, T3D2 36 ns: weighted had 1.052 at 128 parts, four parts
  * with 18 Q9 beside parts of 16 Q9 + 230 cables) and a coarser table; also on the G12 scene
- * itself (`parasol gen g12`). The answer is the same twice, and the refinement costs the
- * edge cut little: at most 1.6 times unit-weight METIS's cut. T110_VERBOSE=1 prints the table. */
+ * itself (`parasol gen g12`). Decks: 17 x 128 Q9 (the G12 counts, 64 lines of 8 cables),
+ * 3 x 128 Q9, 5 x 128 Q4; the refinement before commit 6644d84 failed them (1.058, -, 1.197 at
+ * 128 parts; G12 1.052). The answer is the same twice, and the edge cut stays within 3.5 times
+ * unit-weight METIS's (worst seen 2.9: 5 Q4 per part at 8 parts, where the refinement buys
+ * 1.010 -> 1.005). T110_VERBOSE=1 prints the table. */
 #include "t100_synth.h"
 #include "../src/deck.h"
 #include "../src/scenes/scenes.h"
