@@ -8,12 +8,20 @@
 #include "../src/model.h"
 #include "../kernels/kernel.h"
 
-/* Element cost model: predicted cost (ns per force+tangent evaluation) per type, with a
- * separate figure for membranes with wrinkling on. */
+/* Element cost model: predicted cost per type, ns per element (`parasol calibrate`: one
+ * Newton iteration's element phase, see balance_calibrate; the built-in table: the kernels
+ * alone), with a separate figure for membranes with wrinkling on. Only ratios matter. */
 typedef struct {
   double cost[ELEM_NTYPES];
   double cost_wrinkle[3];   /* M3D3, M3D4, M3D9 with *NO COMPRESSION */
   char source[128];         /* "built-in defaults" or the weights file path */
+  /* What balance_calibrate measured besides the weights, 0 where not measured (defaults,
+   * a file read back): written as comments, never read. Index: the cost class, ELEM_* or
+   * ELEM_NTYPES + membrane type for the wrinkling figure (the file's order). */
+  double kernel[ELEM_NTYPES + 3];     /* the kernel alone on one element, ns */
+  double assemble[ELEM_NTYPES + 3];   /* of the weight, the CSR assembly, ns */
+  double force_only[ELEM_NTYPES + 3]; /* a force-only pass (no matrices, no assembly), ns */
+  double cable_drag;                  /* the T3D2 weight for cables with air drag, ns */
 } balance_weights;
 
 void balance_weights_default(balance_weights *w);
@@ -81,9 +89,14 @@ int balance_report(const model *m, const int *parts, int nparts_list, const char
 void balance_report_ranks(const model *m, const int *part, int nparts,
                           const balance_weights *w, FILE *out);
 
-/* `parasol calibrate`: time each kernel (membrane force + tangent for M3D3/M3D4/M3D9, with
- * and without wrinkling, cable, mass) on a deformed element for about `seconds` in all, and
- * fill w (source "calibrated on HOST"). Write it with balance_weights_write(path or NULL). */
+/* `parasol calibrate`: for each cost class (M3D3, M3D4, M3D9 taut and wrinkled, T3D2,
+ * MASS) build a single-type model of 2048 elements in memory, set it up as a run sets up
+ * one rank (MPI_COMM_SELF) and time what one Newton iteration's element phase costs per
+ * element: localize, element pass with matrices and the element loads (membrane pressure),
+ * node gather, globalize, CSR assembly for amg; thread CPU, one thread, fastest of 5
+ * batches, about `seconds` in all. Each element carries its share of its nodes. Fills w
+ * (source "calibrated on HOST") and the kernel-only, assembly, force-only and drag-cable
+ * figures. Needs MPI initialised. Write it with balance_weights_write(path or NULL). */
 int balance_calibrate(balance_weights *w, double seconds);
 
 #endif

@@ -129,11 +129,25 @@ int balance_weights_write(const char *path, const balance_weights *w)
   CALL(weights_mkdirs(p));
   FILE *f = fopen(p, "w");
   CHECK(f, PS_EINPUT, "%s: cannot write weights file: %s", p, strerror(errno));
-  fprintf(f, "# parasol element cost weights: TYPE ns per force+tangent evaluation\n"
+  fprintf(f, "# parasol element cost weights: TYPE ns per element per element evaluation\n"
              "# (source: %s). Read by --balance weighted|calibrated.\n", w->source);
+  if (w->kernel[0] > 0)
+    fprintf(f, "# measured by parasol calibrate: one Newton iteration's element phase per element\n"
+               "# (localize, element pass with matrices and membrane pressure, node gather, globalize,\n"
+               "# CSR assembly for amg) on a 2048-element single-type model, each element with its\n"
+               "# share of its nodes. Columns below the weights: kernel alone on one element, the\n"
+               "# assembly part of the weight, a force-only pass (ns; comments, not read).\n");
   balance_weights tmp = *w;
   for (int k = 0; k < ELEM_NTYPES + 3; k++)
     fprintf(f, "%-13s %.6g\n", weights_names[k], *weights_slot(&tmp, k));
+  if (w->kernel[0] > 0) {
+    fprintf(f, "# %-13s %12s %12s %12s\n", "class", "kernel", "assembly", "force-only");
+    for (int k = 0; k < ELEM_NTYPES + 3; k++)
+      fprintf(f, "# %-13s %12.6g %12.6g %12.6g\n", weights_names[k], w->kernel[k], w->assemble[k],
+              w->force_only[k]);
+    if (w->cable_drag > 0)
+      fprintf(f, "# T3D2 with air drag (not used: one T3D2 class): %.6g\n", w->cable_drag);
+  }
   int bad = ferror(f);
   bad |= fclose(f) != 0;
   CHECK(!bad, PS_EINPUT, "%s: write failed", p);

@@ -1,11 +1,15 @@
-/* t109_calibrate: balance_calibrate times every kernel (a short budget here) and returns
+/* t109_calibrate: balance_calibrate times every cost class (a short budget here) and returns
  * positive, finite costs in a sane order — a Q9 membrane dearer than a T3 and than a cable,
- * a cable dearer than a point mass — that survive a write/read round trip. */
+ * a cable dearer than a point mass — that survive a write/read round trip. (The element
+ * pass it times needs MPI: a singleton MPI_Init here.) */
 #include "t100_synth.h"
+#include "../src/amg.h"
 #include <math.h>
+#include <mpi.h>
 
-int main(void)
+int main(int argc, char **argv)
 {
+  MPI_Init(&argc, &argv);
   balance_weights w, r;
   SYNTH_ASSERT(balance_calibrate(&w, 0.4) == 0, "%s", ps_errmsg());
   for (int t = 0; t < ELEM_NTYPES; t++)
@@ -26,5 +30,7 @@ int main(void)
   for (int t = 0; t < ELEM_NTYPES; t++)
     SYNTH_ASSERT(fabs(r.cost[t] - w.cost[t]) <= 1e-5 * w.cost[t], "round trip type %d", t);
   remove(path);
+  amg_library_finalize();
+  MPI_Finalize();
   return 0;
 }
