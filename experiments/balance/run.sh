@@ -14,7 +14,8 @@
 #     MEASURE_PARTS="2 4 8 16"  MEASURE_STRATEGIES="block metis weighted multi calibrated rcb sfc"
 #     g12-ranks.csv: every rank of every run — counts per type, owned/ghost nodes, element-phase CPU.
 #   FIT=1 (default, needs weights): fit the per-element element-phase cost (Q9, cable) to
-#     g12-ranks.csv -> fit.txt, weights-fit.txt; rerun `weighted` with them at FIT_PARTS
+#     g12-ranks.csv -> fit.txt (per evaluation; the calibrated weights are per Newton iteration,
+#     so fit.txt also gives their error after one common scale), weights-fit.txt; rerun `weighted` with them at FIT_PARTS
 #     (default 16) -> rows "weighted-fit" in g12-runs.csv.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
@@ -115,7 +116,8 @@ if [ "${MEASURE:-1}" = 1 ]; then
     done
   done
   # 3d. FIT=1 (default): the element-phase cost per element as the runs measured it (kernel +
-  #   gather/scatter + CSR assembly, which `parasol calibrate` does not time): least squares,
+  #   gather/scatter + CSR assembly; `parasol calibrate` times them too, per Newton iteration,
+  #   since commit 4bd7141): least squares,
   #   relative, over every rank of every run above of  cpu / evals = n_Q9 c_Q9 + n_T3D2 c_T3D2
   #   (+ the other types at their calibrated cost) -> weights-fit.txt (the calibrated file with
   #   M3D9[_WRINKLE] and T3D2 replaced), fit.txt; then `weighted` with weights-fit.txt at
@@ -129,10 +131,13 @@ if [ "${MEASURE:-1}" = 1 ]; then
         s11 += q * x1 * x1; s12 += q * x1 * x2; s22 += q * x2 * x2; b1 += q * x1 * z; b2 += q * x2 * z
         n++; Y[n] = y; X1[n] = x1; X2[n] = x2; F[n] = fix; K[n] = x1 * w["M3D9_WRINKLE"] + x2 * w["T3D2"] + fix }
       END { d = s11 * s22 - s12 * s12; c1 = (b1 * s22 - b2 * s12) / d; c2 = (s11 * b2 - s12 * b1) / d
+        for (i = 1; i <= n; i++) sk += K[i] / Y[i]
         for (i = 1; i <= n; i++) { e = (X1[i] * c1 + X2[i] * c2 + F[i]) / Y[i] - 1; if (e < 0) e = -e; if (e > me) me = e
-          k = K[i] / Y[i] - 1; if (k < 0) k = -k; if (k > mk) mk = k }
+          k = K[i] / Y[i] - 1; if (k < 0) k = -k; if (k > mk) mk = k
+          k = K[i] / Y[i] / (sk / n) - 1; if (k < 0) k = -k; if (k > ms) ms = k }
         printf "fit over %d ranks: M3D9_WRINKLE %.1f ns (calibrated %.1f), T3D2 %.1f ns (calibrated %.1f)\n", n, c1, w["M3D9_WRINKLE"], c2, w["T3D2"]
-        printf "largest per-rank error of the rank cost (cpu per evaluation): fitted %.1f %%, calibrated kernels %.1f %%\n", 100 * me, 100 * mk
+        printf "largest per-rank error of the rank cost (cpu per evaluation): fitted %.1f %%, calibrated weights %.1f %%", 100 * me, 100 * mk
+        printf " (%.1f %% with them scaled by %.3f to the mean: only ratios matter for shares)\n", 100 * ms, n / sk
         printf "%.6g %.6g\n", c1, c2 > "/dev/stderr" }' "$OUT/g12-ranks.csv" > "$OUT/fit.txt" 2> "$OUT/.fit"
     read -r cq ct < "$OUT/.fit"
     awk -v cq="$cq" -v ct="$ct" '
