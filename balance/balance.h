@@ -96,7 +96,9 @@ void balance_report_ranks(const model *m, const int *part, int nparts,
  * node gather, globalize, CSR assembly for amg; thread CPU, one thread, fastest of 5
  * batches, about `seconds` in all. Each element carries its share of its nodes. Fills w
  * (source "calibrated on HOST") and the kernel-only, assembly, force-only and drag-cable
- * figures. Needs MPI initialised. Write it with balance_weights_write(path or NULL). */
+ * figures. Needs MPI initialised; uses one OpenMP thread (restored after) and resets the
+ * phase timers (timing_reset), so not for the middle of a run. Write it with
+ * balance_weights_write(path or NULL). */
 int balance_calibrate(balance_weights *w, double seconds);
 
 #endif

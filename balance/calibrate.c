@@ -6,7 +6,7 @@
  *   - the weight: one Newton iteration's element work on a single-type model of
  *     CALIB_NELEM elements, built in memory and set up as a run sets up one rank
  *     (decomp_create, ebe_create, amg_create on MPI_COMM_SELF): localize of u, the element
- *     pass with matrices (element_local, kernel, element loads, corner store, node gather),
+ *     pass with matrices (elem_local, kernel, element loads, corner store, node gather),
  *     globalize of F, and the CSR assembly of the amg preconditioner; thread CPU time of the
  *     whole, divided by the element count. An element thus carries its share of its nodes'
  *     gather and assembly rows (a structured single-type mesh: ~4 nodes per Q9, 1 per Q4,
