@@ -90,7 +90,7 @@ static int cmd_calibrate(int argc, char **argv)
   CALL(balance_calibrate(&w, seconds));
   CALL(balance_weights_write(out, &w));
   const char *xdg = getenv("XDG_CACHE_HOME");
-  printf("calibrated element costs (ns per force+tangent evaluation), written to %s%s\n",
+  printf("calibrated element costs (ns of element-phase CPU per element and Newton iteration), written to %s%s\n",
          out ? out : (xdg && *xdg ? xdg : "~/.cache"), out ? "" : "/parasol/weights");
   for (int t = 0; t < ELEM_NTYPES; t++) printf("  %-6s %10.1f\n", kernel_name(t), w.cost[t]);
   for (int t = 0; t < 3; t++) printf("  %-6s %10.1f (wrinkling)\n", kernel_name(t), w.cost_wrinkle[t]);
