@@ -706,8 +706,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       /* grow back after easy increments */
       /* easy: converged without a cut and with a quarter of the iteration budget to spare
        * (a fast transient like the airbag needs ~14 of 20 at every increment: a stricter
-       * rule would leave it at the cut increment for good) */
-      /* easy: at most 3/4 of MAX ITER (and 1 iteration always counts, or MAX ITER=1 never grows back) */
+       * rule would leave it at the cut increment for good); one iteration always counts,
+       * or MAX ITER=1 would never grow back */
       if (cut == 0 && (4 * rc->newton_its_inc <= 3 * rc->so.max_iter || rc->newton_its_inc <= 1)) easy++; else easy = 0;
       if (cut > 0) dt = h;
       else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
