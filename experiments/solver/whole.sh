@@ -44,15 +44,16 @@ for scene in $SCENES; do
       l1=$(load1)
       js=$tmp/$scene-$pc-$p.json
       rm -f "$js"
-      status=ok
+      rc=0
       if [ "$LIMIT" -gt 0 ]; then lim="timeout -k 10 $LIMIT"; else lim=; fi
       # the command itself under timeout (not a shell around it, which would leave it running)
       if [ "$p" = 1 ]; then set -- "$PARASOL"; else set -- mpirun --oversubscribe -np "$p" "$PARASOL"; fi
       # shellcheck disable=SC2086
       OMP_NUM_THREADS=1 $lim "$@" run "$tmp/$scene.inp" --threads 1 --precond "$pc" --forcing "$FORCING" \
-        --out "$tmp/o" --quiet --timing-json "$js" > "$tmp/run.log" 2>&1 || status=failed
-      [ -s "$js" ] || { [ "$status" = ok ] && status=nojson; }
-      if [ "$status" = failed ] && [ "$LIMIT" -gt 0 ] && [ ! -s "$js" ]; then status=timeout; fi
+        --out "$tmp/o" --quiet --timing-json "$js" > "$tmp/run.log" 2>&1 || rc=$?
+      # timeout exits 124 (137 after its -k kill); a run that fails writes no timing JSON
+      case $rc in 0) status=ok ;; 124|137) status=timeout ;; *) status=failed ;; esac
+      if [ "$status" = ok ] && [ ! -s "$js" ]; then status=nojson; fi
       if [ -s "$js" ]; then
         jq -r --arg s "$scene" --arg pc "$pc" --arg p "$p" --arg st "$status" --arg l "$l1" --arg c "$commit" '
           def ph(n; f): ([.phases[] | select(.name == n) | .[f]] | first) // 0;
