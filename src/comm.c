@@ -5,6 +5,7 @@
 #include "error.h"
 #include "timing.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -143,6 +144,17 @@ void comm_trace_destroy(comm_trace **tp)
 }
 
 /* One exchange: pack `from` lists into sbuf, receive into rbuf over `to` lists. */
+/* The persistent buffers hold ncomp_max components per node: more is a caller's bug, and
+ * writing past them would corrupt memory silently, so stop loudly. */
+static void check_ncomp(const comm_trace *t, int ncomp)
+{
+  if (ncomp < 1 || ncomp > t->ncomp_max) {
+    fprintf(stderr, "parasol: internal error: exchange of %d components (trace sized for %d)\n",
+            ncomp, t->ncomp_max);
+    MPI_Abort(t->comm, PS_EINTERNAL);
+  }
+}
+
 static void exchange(comm_trace *t, const real *v, int ncomp, const lidx *pptr, const lidx *pidx,
                      const lidx *uptr, int tag)
 {
@@ -167,6 +179,7 @@ static void exchange(comm_trace *t, const real *v, int ncomp, const lidx *pptr, 
 
 void comm_localize(comm_trace *t, real *v, int ncomp)
 {
+  check_ncomp(t, ncomp);
   if (t->nnbr == 0) return;
   exchange(t, v, ncomp, t->send_ptr, t->send_idx, t->recv_ptr, TAG_LOCALIZE);
   for (lidx k = 0; k < t->recv_ptr[t->nnbr]; k++)
@@ -175,6 +188,7 @@ void comm_localize(comm_trace *t, real *v, int ncomp)
 
 void comm_globalize(comm_trace *t, real *v, int ncomp)
 {
+  check_ncomp(t, ncomp);
   if (t->nnbr == 0) return;
   /* ghosts send their partial sums; owners receive into the send-list layout */
   int nr = 0;

@@ -1027,9 +1027,8 @@ static int kw_solver(deck *d, solver_opts *o)
   CALL(param_intv(d, "MAX GMRES", 1, &o->max_gmres));
   const char *p = param_get(d, "PRECONDITIONER");
   if (p) {
-    if (strcasecmp(p, "JACOBI") == 0) o->precond = PRECOND_JACOBI;
-    else if (strcasecmp(p, "AMG") == 0) o->precond = PRECOND_AMG;
-    else return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI or AMG", p);
+    o->precond = precond_from_name(p);
+    if (!o->precond) return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI, BJACOBI or AMG", p);
   }
   return 0;
 }

@@ -149,7 +149,7 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
   }
   for (lidx n = 0; n < nown; n++) optr[n + 1] += optr[n];
   free(pairs);
-  int rc = comm_trace_create(comm, nown, nloc, d->gnode, ghost_owner, optr, oranks, 6, &d->trace);
+  int rc = comm_trace_create(comm, nown, nloc, d->gnode, ghost_owner, optr, oranks, 9, &d->trace);
   free(ghost_owner); free(optr); free(oranks);
   if (rc) { decomp_destroy(&d); return rc; }
   *out = d;

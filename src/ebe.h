@@ -22,6 +22,7 @@ typedef struct {
 typedef struct {
   decomp *d;
   real *corner;           /* 3*nslot corner results */
+  real *corner9;          /* 9*nslot corner 3x3 blocks (ebe_diag_blocks; allocated on first use) */
   int nload;
   ebe_load *loads;
   real **pe, **ce, **cv;  /* per block: pressure, drag coefficient, c*v_air per element (NULL: none) */
@@ -53,6 +54,9 @@ real ebe_force_scale2(const ebe_ctx *e);
 void ebe_apply(ebe_ctx *e, const real *x, real *y);
 /* diag = sum_e diag(K_e) (element mode, partial at ghosts). */
 void ebe_diag(ebe_ctx *e, real *diag);
+/* blk = sum_e of K_e's 3x3 node-diagonal blocks, 9 values per local node (row-major),
+ * partial at ghosts; gathered in the fixed slot order like ebe_diag. */
+void ebe_diag_blocks(ebe_ctx *e, real *blk);
 /* Lumped nodal mass m and damping mass dm (sum of d_e * m_e), one value per local node. */
 void ebe_lumped_mass(ebe_ctx *e, real *m, real *dm);
 /* Gravity forces of the elements in elset (global element indices listed in s), per

@@ -1,13 +1,16 @@
-/* gmres.c: restarted, right-preconditioned GMRES(m) with modified Gram-Schmidt.
+/* gmres.c: restarted, right-preconditioned GMRES(m), classical Gram-Schmidt with
+ * selective reorthogonalization.
  *
  * Mathematics. Solve A x = b with a right preconditioner M: GMRES works on A M^-1 u = b,
  * x = M^-1 u, so the residual it minimizes is the true one, r = b - A x (no preconditioned
  * norm to confuse the tolerance). One cycle from x0, r0 = b - A x0, beta = ||r0||:
  *
  *   v_1 = r0 / beta
- *   for j = 1..m (Arnoldi with modified Gram-Schmidt):
+ *   for j = 1..m (Arnoldi with classical Gram-Schmidt):
  *     w = A M^-1 v_j
- *     for i = 1..j:  h_ij = <w, v_i>,  w <- w - h_ij v_i        (sequential: MGS)
+ *     h_ij = <w, v_i> for all i <= j at once,  w <- w - sum_i h_ij v_i         (CGS)
+ *     if ||w|| < 0.01 ||A M^-1 v_j|| (two digits cancelled): once more, c_i = <w, v_i>,
+ *        w <- w - sum_i c_i v_i, h_ij += c_i              (selective reorthogonalization)
  *     h_{j+1,j} = ||w||,  v_{j+1} = w / h_{j+1,j}
  *   so that A M^-1 V_j = V_{j+1} Hbar_j with Hbar_j the (j+1) x j upper Hessenberg matrix.
  *   The iterate x_j = x0 + M^-1 V_j y_j minimizes ||b - A x|| = ||beta e_1 - Hbar_j y||.
@@ -34,28 +37,41 @@
  * finite iterate). b = 0 gives x = 0, converged at 0 iterations. gmres_solve returns non-zero
  * only for bad arguments.
  *
+ * Why CGS. Modified Gram-Schmidt needs its j dots one after the other: j + 1 reductions
+ * per step and 2 j passes over w. CGS batches the j dots with ||w|| (the breakdown scale)
+ * in one reduction and subtracts all projections in one pass (vec_maxpy), so a step costs
+ * 2 reductions, 4 when it reorthogonalizes. CGS loses orthogonality through cancellation,
+ * when w lies nearly in the span of V; a second pass then restores it ("twice is
+ * enough", Giraud et al. 2005). The threshold is the lesson of a measurement: the
+ * Daniel-Gragg-Kaufman-Stewart 1/sqrt(2) fired on nearly every step of the airbag's Jacobi
+ * solves (doubling the orthogonalization) without saving one iteration against no second
+ * pass at all; 0.01 never fired there and guards the cases where it matters. The cost per
+ * step against MGS: docs/SOLVER.md.
+ *
  * Parallel. Vectors are system mode (n local entries); every inner product goes through
  * op->dots, which the caller makes global with one Allreduce per call, and every branch
  * depends only on those global values, so all ranks take the same path and call apply and
- * precond (which exchange halos) the same number of times. MGS needs its j dots one after
- * the other; the first is batched with ||w|| before orthogonalization (the breakdown
- * scale), so a step of index j costs j + 1 reductions. Vector updates use vec.c (OpenMP).
+ * precond (which exchange halos) the same number of times. Vector updates use vec.c
+ * (OpenMP, fixed order: the same bits for any thread count).
  *
  * Work array (gmres_work_size): V (m+1 vectors), two temporaries, Hbar ((m+1) x m, column
- * major), cs, sn, g, y.
+ * major), cs, sn, g, y, and m + 1 projection coefficients.
  */
 #include "gmres.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include "error.h"
 #include "vec.h"
 
 #define GMRES_BREAKDOWN_REL 1e-14
+/* reorthogonalize when CGS cancelled more than two digits of ||w|| (squared ratio) */
+#define GMRES_REORTH2 1e-4
 
 size_t gmres_work_size(lidx n, int restart)
 {
   size_t m = restart > 0 ? (size_t)restart : 1, nn = n > 0 ? (size_t)n : 0;
-  return (m + 3) * nn + (m + 1) * m + 4 * m + 1;
+  return (m + 3) * nn + (m + 1) * m + 5 * m + 2;
 }
 
 const char *gmres_reason_name(int reason)
@@ -74,6 +90,13 @@ static void dots2(const gmres_op *op, const real *x0, const real *y0, const real
 {
   const real *x[2] = { x0, x1 }, *y[2] = { y0, y1 };
   op->dots(op->ctx, 2, x, y, out);
+}
+
+/* w -= sum_{i < k} c[i] v_i, coefficients negated into neg (k <= m + 1 entries) */
+static void subtract_projections(lidx n, int k, const real *c, const real *const *v, real *neg, real *w)
+{
+  for (int i = 0; i < k; i++) neg[i] = -c[i];
+  vec_maxpy(n, k, neg, v, w);
 }
 
 static real dot1(const gmres_op *op, const real *x, const real *y)
@@ -106,6 +129,7 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
   real *t1 = V + ld * nn, *t2 = t1 + nn;
   real *H = t2 + nn;                       /* H[j ld + i] = h_ij (0-based) */
   real *cs = H + ld * (size_t)m, *sn = cs + m, *g = sn + m, *y = g + m + 1;
+  real *z = y + m;                         /* m + 1 projection coefficients */
 #define VEC(i) (V + (size_t)(i) * nn)
 
   res->reason = GMRES_DIVERGED_ITS;
@@ -129,13 +153,16 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
     return PS_OK;
   }
   const real tol = fmax(opt->rtol * bnorm, opt->atol);
+  /* vp[i] = v_i (i <= m), then m + 1 copies of the current w: the dots' argument lists */
+  const real **vp = ps_malloc((2 * (size_t)m + 2) * sizeof *vp), **wp = vp + m + 1;
+  for (int i = 0; i <= m; i++) vp[i] = VEC(i);
 
   int it = 0;
   for (;;) {
     if (beta <= tol) { res->reason = GMRES_CONVERGED; break; }
     if (it >= opt->max_it) { res->reason = GMRES_DIVERGED_ITS; break; }
 
-    /* one cycle: Arnoldi (MGS) + Givens on g = beta e_1 */
+    /* one cycle: Arnoldi (CGS, selective reorthogonalization) + Givens on g = beta e_1 */
     vec_scale(n, 1.0 / beta, VEC(0));
     g[0] = beta;
     int k = 0;                 /* columns of R to use */
@@ -151,16 +178,20 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
       }
       it++;
 
-      real d[2];
-      dots2(op, w, VEC(0), w, w, d);                 /* h_0j and ||w|| before MGS */
-      const real wnorm0 = sqrt(d[1]);
-      h[0] = d[0];
-      vec_axpy(n, -h[0], VEC(0), w);
-      for (int i = 1; i <= j; i++) {
-        h[i] = dot1(op, w, VEC(i));
-        vec_axpy(n, -h[i], VEC(i), w);
+      /* CGS: h_ij = <w, v_i> for i <= j and ||w||^2 in one reduction (h[j + 1] takes the
+       * norm for now), then w -= V h */
+      for (int i = 0; i < j + 2; i++) wp[i] = w;
+      op->dots(op->ctx, j + 2, vp, wp, h);           /* vp[j + 1] is w itself */
+      const real wnorm0 = sqrt(h[j + 1]);
+      subtract_projections(n, j + 1, h, vp, z, w);
+      real hn2 = dot1(op, w, w);
+      if (isfinite(hn2) && hn2 < GMRES_REORTH2 * h[j + 1]) {   /* cancellation: once more */
+        op->dots(op->ctx, j + 1, vp, wp, y);
+        subtract_projections(n, j + 1, y, vp, z, w);
+        for (int i = 0; i <= j; i++) h[i] += y[i];
+        hn2 = dot1(op, w, w);
       }
-      real hn = sqrt(dot1(op, w, w));
+      real hn = sqrt(hn2);
       h[j + 1] = hn;
 
       int finite = isfinite(wnorm0) && isfinite(hn);
@@ -201,7 +232,7 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
     }
     if (k > 0) {
       vec_set(n, 0.0, t1);
-      for (int i = 0; i < k; i++) vec_axpy(n, y[i], VEC(i), t1);
+      vec_maxpy(n, k, y, vp, t1);
       if (op->precond) {
         op->precond(op->ctx, t1, t2);
         vec_axpy(n, 1.0, t2, x);
@@ -218,6 +249,7 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
     if (broke == 2) { res->reason = GMRES_DIVERGED_BREAKDOWN; break; }
   }
   res->iterations = it;
+  free(vp);
 #undef VEC
   return PS_OK;
 }

@@ -1,4 +1,5 @@
-/* gmres.h: restarted, right-preconditioned GMRES(m) with modified Gram-Schmidt on an
+/* gmres.h: restarted, right-preconditioned GMRES(m) (classical Gram-Schmidt, selective
+ * reorthogonalization) on an
  * abstract distributed operator (vectors are system-mode, n local entries per rank). */
 #ifndef PARASOL_GMRES_H
 #define PARASOL_GMRES_H
@@ -9,7 +10,8 @@ typedef struct {
   lidx n;                                                      /* local length */
   void (*apply)(void *ctx, const real *x, real *y);            /* y = A x */
   void (*precond)(void *ctx, const real *x, real *y);          /* y = M^-1 x (NULL: identity) */
-  /* global dot products: out[k] = sum over ranks of <x[k], y[k]>, k < nd (one Allreduce) */
+  /* global dot products: out[k] = sum over ranks of <x[k], y[k]>, k < nd (one Allreduce);
+   * nd goes up to restart + 1 (the batched Gram-Schmidt projections) */
   void (*dots)(void *ctx, int nd, const real *const *x, const real *const *y, real *out);
   void *ctx;
 } gmres_op;

@@ -17,6 +17,7 @@
 #include "solver.h"
 #include "ebe.h"
 #include "amg.h"
+#include "precond.h"
 #include "checkpoint.h"
 #include "error.h"
 #include "gmres.h"
@@ -47,7 +48,8 @@ typedef struct {
   real *M, *C;                 /* per system dof: lumped mass, damping mass */
   real *u0, *v0, *a0, *u1, *v1, *a1;  /* element mode */
   real *F, *xl, *yl;           /* element mode work */
-  real *G, *du, *Q0, *Pn, *Dg, *dinv, *gwork;  /* system mode */
+  real *G, *du, *Q0, *Pn, *Dg, *gwork;  /* system mode */
+  ebe_precond pc;              /* jacobi / bjacobi (element by element) */
   unsigned char *fixed;        /* system dofs: Dirichlet */
   real *fixval;
   int ngrav; real **Gv; int *gamp;
@@ -158,7 +160,7 @@ static void op_precond(void *ctx, const real *x, real *y)
 {
   run_ctx *rc = ctx;
   timing_start(PH_GMRES_PRECOND);
-  for (lidx i = 0; i < rc->n; i++) y[i] = rc->dinv[i] * x[i];
+  ebe_precond_apply(&rc->pc, x, y);
   timing_stop(PH_GMRES_PRECOND);
 }
 
@@ -244,7 +246,7 @@ static void step_setup(run_ctx *rc, int s)
   if (rc->o->precond != PRECOND_DEFAULT && rc->o->precond != rc->so.precond) {
     rc->so.precond = rc->o->precond;
     if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
-      rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;
+      rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi: 2000 */
   }
 }
 
@@ -374,12 +376,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
         return INC_LINEAR;
       }
     } else {
-      ebe_diag(rc->e, rc->yl);
-      comm_globalize(rc->t, rc->yl, 3);
-      for (lidx i = 0; i < n; i++) {
-        real dg = rc->yl[i] + rc->Dg[i];
-        rc->dinv[i] = rc->fixed[i] || dg == 0.0 ? 1.0 : 1.0 / dg;
-      }
+      ebe_precond_setup(&rc->pc, rc->so.precond, rc->e, rc->t, n, rc->Dg, rc->fixed);
     }
     for (lidx i = 0; i < n; i++) { rc->gwork[i] = -rc->G[i]; rc->du[i] = 0.0; }
     /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (choice 2, gamma 0.9,
@@ -559,7 +556,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->u1 = vec(nl); rc->v1 = vec(nl); rc->a1 = vec(nl);
   rc->F = vec(nl); rc->xl = vec(nl); rc->yl = vec(nl);
   rc->G = vec(n); rc->du = vec(n); rc->Q0 = vec(n); rc->Pn = vec(n); rc->Dg = vec(n);
-  rc->dinv = vec(n); rc->gwork = vec(n); rc->fixval = vec(n);
+  rc->gwork = vec(n); rc->fixval = vec(n);
   rc->fixed = ps_calloc((size_t)n + 1, 1);
   rc->M = vec(nl); rc->C = vec(nl);
 
@@ -750,7 +747,7 @@ done:
   free(rc->Gv); free(rc->gamp); free(rc->cl_dof); free(rc->cl_val); free(rc->cl_amp);
   free(rc->u0); free(rc->v0); free(rc->a0); free(rc->u1); free(rc->v1); free(rc->a1);
   free(rc->F); free(rc->xl); free(rc->yl); free(rc->G); free(rc->du); free(rc->Q0); free(rc->Pn);
-  free(rc->Dg); free(rc->dinv); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
+  free(rc->Dg); ebe_precond_free(&rc->pc); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
   free(rc->cell_type); free(rc->cell_id); free(rc->cell_ptr); free(rc->cell_conn); free(rc->ws); free(rc->ps);
   free(rc->frame_times);
   free(rc->gmres_work);

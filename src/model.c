@@ -118,6 +118,23 @@ real model_amplitude(const model *m, int amp, real t)
   return a->a[a->n - 1];
 }
 
+const char *precond_name(int precond)
+{
+  switch (precond) {
+  case PRECOND_JACOBI: return "jacobi";
+  case PRECOND_AMG: return "amg";
+  case PRECOND_BJACOBI: return "bjacobi";
+  default: return "default";
+  }
+}
+
+int precond_from_name(const char *name)
+{
+  for (int pc = PRECOND_JACOBI; pc <= PRECOND_BJACOBI; pc++)
+    if (!strcasecmp(name, precond_name(pc))) return pc;
+  return PRECOND_DEFAULT;
+}
+
 solver_opts model_solver_opts(const model *m, int s)
 {
   const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_AMG};

@@ -54,7 +54,12 @@ typedef struct {
   real *t, *a;    /* piecewise linear, t increasing; constant beyond the ends */
 } amplitude;
 
-enum { PRECOND_DEFAULT = 0, PRECOND_JACOBI, PRECOND_AMG };
+/* jacobi: the study's point Jacobi; bjacobi: nodal 3x3 block Jacobi (both element by
+ * element, no assembled matrix); amg: BoomerAMG on the assembled K_eff (docs/SOLVER.md). */
+enum { PRECOND_DEFAULT = 0, PRECOND_JACOBI, PRECOND_AMG, PRECOND_BJACOBI };
+/* "jacobi", "amg", "bjacobi" (and "default"); PRECOND_* of a name, any case, 0 if unknown */
+const char *precond_name(int precond);
+int precond_from_name(const char *name);
 
 /* *SOLVER values; a field < 0 (or PRECOND_DEFAULT) means "not given here". */
 typedef struct {

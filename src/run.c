@@ -91,9 +91,8 @@ static int parse_run(int argc, char **argv, run_args *a)
     }
     else if (!strcmp(o, "--precond")) {
       NEEDV();
-      if (!strcasecmp(v, "jacobi")) a->precond = PRECOND_JACOBI;
-      else if (!strcasecmp(v, "amg")) a->precond = PRECOND_AMG;
-      else return ps_error(PS_EINPUT, "unknown preconditioner '%s' (jacobi or amg)", v);
+      a->precond = precond_from_name(v);
+      if (!a->precond) return ps_error(PS_EINPUT, "unknown preconditioner '%s' (jacobi, bjacobi or amg)", v);
     }
     else if (o[0] == '-') return ps_error(PS_EINPUT, "unknown option '%s' (see parasol --help)", o);
     else if (!a->deck) a->deck = o;
@@ -125,7 +124,7 @@ static void print_header(const model *m, const run_args *a, int nranks, int nthr
   printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
   int pc = a->precond != PRECOND_DEFAULT ? a->precond : model_solver_opts(m, 0).precond;
   printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s%s\n", nranks, nthreads, a->balance,
-         pc == PRECOND_AMG ? "amg" : "jacobi", a->forcing_ew ? "   forcing: Eisenstat-Walker" : "");
+         precond_name(pc), a->forcing_ew ? "   forcing: Eisenstat-Walker" : "");
   printf("  %s\n", topoline);
   if (bindnote[0]) printf("  %s\n", bindnote);
   if (warn && warn[0]) printf("  warning: %s\n", warn);
@@ -219,7 +218,7 @@ int run_command(int argc, char **argv)
   gidx cnt[ELEM_NTYPES];
   model_type_counts(&m, cnt);
   int pcode = so.precond != PRECOND_DEFAULT ? so.precond : model_solver_opts(&m, 0).precond;
-  const char *pc = pcode == PRECOND_AMG ? "amg" : "jacobi";
+  const char *pc = precond_name(pcode);
   timing_info ti = {nranks, nthreads, bound, a.balance, pc, a.deck,
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},

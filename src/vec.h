@@ -26,6 +26,8 @@ void vec_scale(lidx n, real a, real *x);                                /* x = a
 void vec_axpy(lidx n, real a, const real *x, real *y);                  /* y += a x */
 void vec_aypx(lidx n, real a, const real *x, real *y);                  /* y = x + a y */
 void vec_waxpy(lidx n, real a, const real *x, const real *y, real *w);  /* w = a x + y */
+/* y += sum_k a[k] x[k], k < nv, in one pass over y (same bits for any thread count) */
+void vec_maxpy(lidx n, int nv, const real *a, const real *const *x, real *y);
 void vec_pointwise_mult(lidx n, const real *d, const real *x, real *y); /* y = d .* x */
 
 #endif

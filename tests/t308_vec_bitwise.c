@@ -1,6 +1,8 @@
 /* t308_vec_bitwise: vec_dot_blocked / vec_dots_blocked give the same bits for 1, 2, 3, 4
  * OpenMP threads, and equal a serial reference that sums fixed blocks of VEC_BLOCK in
- * order (the _ref twin); axpy/waxpy/aypx/scale/copy/set/pointwise agree with plain loops;
+ * order, each block as four interleaved partial sums (the _ref twin); maxpy equals a plain
+ * loop adding the terms two at a time in k order (odd and even counts);
+ * axpy/waxpy/aypx/scale/copy/set/pointwise agree with plain loops;
  * a GMRES solve of 30000 unknowns returns the same bits for 1-4 threads. */
 #include <omp.h>
 #include <string.h>
@@ -10,9 +12,12 @@ static real dot_ref(lidx n, const real *x, const real *y)
 {
   real total = 0;
   for (lidx lo = 0; lo < n; lo += VEC_BLOCK) {
-    real s = 0;
-    for (lidx i = lo; i < n && i < lo + VEC_BLOCK; i++) s += x[i] * y[i];
-    total += s;
+    lidx hi = n < lo + VEC_BLOCK ? n : lo + VEC_BLOCK, i = lo;
+    real s[4] = { 0, 0, 0, 0 };
+    for (; i + 4 <= hi; i += 4)
+      for (int k = 0; k < 4; k++) s[k] += x[i + k] * y[i + k];
+    for (; i < hi; i++) s[0] += x[i] * y[i];
+    total += (s[0] + s[1]) + (s[2] + s[3]);
   }
   return total;
 }
@@ -63,6 +68,20 @@ int main(void)
     for (lidx i = 0; i < n; i++) if (w[i] != x[i] * y[i]) FAIL("pointwise [%d]", (int)i);
     vec_set(n, 1.5, w);
     for (lidx i = 0; i < n; i++) if (w[i] != 1.5) FAIL("set [%d]", (int)i);
+    for (int nv = 0; nv <= 5; nv++) {
+      const real a[5] = { 0.5, -1.25, 3.0, 1e-3, -7.0 }, *xs[5] = { x, y, w, y, x };
+      real *m = malloc(sizeof *m * NMAX);
+      vec_copy(n, y, m);
+      vec_maxpy(n, nv, a, xs, m);
+      for (lidx i = 0; i < n; i++) {
+        real r = y[i];
+        int k = 0;
+        for (; k + 2 <= nv; k += 2) r += a[k] * xs[k][i] + a[k + 1] * xs[k + 1][i];
+        if (k < nv) r += a[k] * xs[k][i];
+        if (memcmp(&r, &m[i], sizeof r)) FAIL("maxpy %d vectors, %d threads [%d]", nv, t, (int)i);
+      }
+      free(m);
+    }
   }
 
   enum { NG = 30000 };

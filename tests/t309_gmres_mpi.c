@@ -32,7 +32,8 @@ static void dist_jacobi(void *ctx, const real *x, real *y)
 static void dist_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out)
 {
   dist *D = ctx;
-  real loc[8];
+  real loc[64];                 /* GMRES asks up to restart + 1 = 21 dots at once */
+  if (nd > 64) FAIL("%d dots in one call", nd);
   vec_dots_blocked(D->n, nd, x, y, loc);
   MPI_Allreduce(loc, out, nd, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
