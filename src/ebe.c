@@ -261,12 +261,16 @@ real ebe_force_scale2(const ebe_ctx *e)
   return s;
 }
 
-/* ye = Ke xe, Ke row-major nd x nd. Four rows at a time: four independent sums per pass
- * over xe (one sum's adds wait on each other); each row is still summed left to right, so
- * the bits are those of the plain loop. Measured 0.41 -> 0.30 ms for the 5000 M3D4 of the
- * 50x50 airbag. */
-static void elem_matvec(int nd, const real *Ke, const real *xe, real *ye)
+/* ye = Ke xe, Ke row-major nd x nd (nd = 3 nnode). Four rows at a time: four independent
+ * sums per pass over xe (one sum's adds wait on each other); each row is still summed left
+ * to right, so the bits are those of the plain loop. always_inline, and called below with
+ * nnode a constant per element type, so every type gets fully unrolled loops: with a
+ * run-time nd the 5000 M3D4 of the 50x50 airbag took 0.43 ms per product, 0.31 ms with
+ * nd = 12 known to the compiler (microbenchmark of the same loops). */
+static inline __attribute__((always_inline)) void elem_matvec(const int nnode, const real *Ke,
+                                                             const real *xe, real *ye)
 {
+  const int nd = 3 * nnode;
   int r = 0;
   for (; r + 4 <= nd; r += 4) {
     const real *k0 = Ke + (size_t)r * nd, *k1 = k0 + nd, *k2 = k1 + nd, *k3 = k2 + nd;
@@ -285,22 +289,64 @@ static void elem_matvec(int nd, const real *Ke, const real *xe, real *ye)
   }
 }
 
+/* Element i's product out = K_i x_i; returns its connectivity. */
+static inline __attribute__((always_inline)) const lidx *elem_product(const elem_block *b, const int nnode,
+                                                                     lidx i, const real *x, real *out)
+{
+  real xe[KERN_MAX_DOF];
+  const lidx *cn = b->conn + (size_t)i * nnode;
+  for (int a = 0; a < nnode; a++) {
+    xe[3 * a] = x[3 * cn[a]]; xe[3 * a + 1] = x[3 * cn[a] + 1]; xe[3 * a + 2] = x[3 * cn[a] + 2];
+  }
+  elem_matvec(nnode, b->K + (size_t)i * 9 * nnode * nnode, xe, out);
+  return cn;
+}
+
+/* One thread: each element's product added straight into y, elements in slot order. A
+ * node's terms then arrive in ascending slot order, starting from +0 (y is zeroed first),
+ * exactly as the gather adds them, so the bits are those of the threaded path (payload
+ * corners add nothing there either: they are +0). It saves the corner stores and the
+ * gather's second pass. No OpenMP construct here: the outlined body of one would take
+ * nnode as a run-time value again. */
+static inline __attribute__((always_inline)) void block_scatter(const elem_block *b, const int nnode,
+                                                               const real *x, real *y)
+{
+  for (lidx i = 0; i < b->nelem; i++) {
+    real ye[KERN_MAX_DOF];
+    const lidx *cn = elem_product(b, nnode, i, x, ye);
+    for (int a = 0; a < nnode; a++) {
+      real *yn = y + 3 * (size_t)cn[a];
+      yn[0] += ye[3 * a]; yn[1] += ye[3 * a + 1]; yn[2] += ye[3 * a + 2];
+    }
+  }
+}
+
+/* The per-type dispatch: nnode a compile-time constant in each case (M3D3 3, M3D4 4,
+ * M3D9 9, T3D2 2). */
+#define EBE_TYPED(NN, CALL) switch (NN) { \
+  case 2: { const int nn_ = 2; CALL; } break; case 3: { const int nn_ = 3; CALL; } break; \
+  case 4: { const int nn_ = 4; CALL; } break; case 9: { const int nn_ = 9; CALL; } break; \
+  default: { const int nn_ = (NN); CALL; } break; }
+
 void ebe_apply(ebe_ctx *e, const real *x, real *y)
 {
   decomp *d = e->d;
+  const int serial = omp_get_max_threads() == 1;
+  if (serial) memset(y, 0, (size_t)(3 * d->nloc) * sizeof(real));
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
+    const int nnode = b->nnode;
+    if (serial) {
+      if (b->type != ELEM_MASS) EBE_TYPED(nnode, block_scatter(b, nn_, x, y))
+      continue;
+    }
     real *corner = matrix_corners(e, b);
-    const int nd = b->ndof;
     if (!corner) continue;
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
-    for (lidx i = 0; i < b->nelem; i++) {
-      real xe[KERN_MAX_DOF];
-      elem_local(b, i, x, xe);
-      elem_matvec(nd, b->K + (size_t)i * nd * nd, xe, corner + (size_t)i * nd);
-    }
+    for (lidx i = 0; i < b->nelem; i++)
+      EBE_TYPED(nnode, elem_product(b, nn_, i, x, corner + (size_t)i * 3 * nn_))
   }
-  gather_for_nodes(d, e->corner, y);
+  if (!serial) gather_for_nodes(d, e->corner, y);
 }
 
 void ebe_diag(ebe_ctx *e, real *diag)

@@ -136,7 +136,8 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
   res->iterations = 0;
 
   real nr[2];
-  residual(op, b, x, t1, VEC(0));
+  if (opt->x0_zero) vec_copy(n, b, VEC(0));
+  else residual(op, b, x, t1, VEC(0));
   dots2(op, b, b, VEC(0), VEC(0), nr);
   const real bnorm = sqrt(nr[0]);
   real beta = sqrt(nr[1]);

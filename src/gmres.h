@@ -25,6 +25,8 @@ typedef struct {
   real atol;      /* or when ||b - A x|| <= atol */
   int restart;    /* m */
   int max_it;     /* total iterations */
+  int x0_zero;    /* 1: the caller promises x = 0 on entry, so r0 = b without a product
+                   * (Newton's corrections start from zero: one product of ~15 per solve) */
 } gmres_opts;
 
 typedef struct {
