@@ -47,6 +47,29 @@ int ebe_create(decomp *d, ebe_ctx **out)
   return PS_OK;
 }
 
+void ebe_set_capture(ebe_ctx *e, int what)
+{
+  if (what && !e->corner9) e->corner9 = ps_calloc((size_t)(9 * e->d->nslot + 1), sizeof(real));
+  if (what != e->capture) {
+    e->captured = 0;
+    /* payload slots are never written by the element pass: they must read +0 in either layout */
+    if (e->corner9) memset(e->corner9, 0, (size_t)(9 * e->d->nslot) * sizeof(real));
+  }
+  e->capture = what;
+}
+
+/* K_e's node diagonal (3 per node) or 3x3 node-diagonal blocks (9 per node), row-major */
+static void diag_of(const real *Ke, int nnode, int what, real *o)
+{
+  const int nd = 3 * nnode;
+  for (int a = 0; a < nnode; a++)
+    for (int r = 0; r < 3; r++) {
+      const real *row = Ke + (size_t)(3 * a + r) * nd + 3 * a;
+      if (what == EBE_CAPTURE_BLOCKS) { o[9 * a + 3 * r] = row[0]; o[9 * a + 3 * r + 1] = row[1]; o[9 * a + 3 * r + 2] = row[2]; }
+      else o[3 * a + r] = row[r];
+    }
+}
+
 static void free_loads(ebe_ctx *e)
 {
   for (int k = 0; k < e->nload; k++) free(e->loads[k].elems);
@@ -221,7 +244,8 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     timing_start(ph);
     const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
     real *fs = e->fscale[bi];
-    const int nd = b->ndof;
+    const int nd = b->ndof, cap = want_K ? e->capture : 0;
+    real *cap9 = cap ? e->corner9 + (size_t)(cap == EBE_CAPTURE_BLOCKS ? 9 : 3) * b->slot0 : NULL;
 #pragma omp parallel reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
     {
       double c0 = thread_cpu_now();
@@ -240,11 +264,13 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
+        if (Ke && cap) diag_of(Ke, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
       }
       e->thread_cpu[omp_get_thread_num()] += thread_cpu_now() - c0;
     }
     timing_stop(ph);
   }
+  if (want_K) e->captured = e->capture;
   timing_start(PH_MAT_GATHER);
   gather_for_nodes(d, e->corner, F);
   timing_stop(PH_MAT_GATHER);
@@ -352,6 +378,10 @@ void ebe_apply(ebe_ctx *e, const real *x, real *y)
 void ebe_diag(ebe_ctx *e, real *diag)
 {
   decomp *d = e->d;
+  if (e->capture == EBE_CAPTURE_DIAG && e->captured == EBE_CAPTURE_DIAG) {
+    gather_for_nodes(d, e->corner9, diag);   /* stored by the element pass */
+    return;
+  }
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
     real *corner = matrix_corners(e, b);
@@ -368,7 +398,9 @@ void ebe_diag_blocks(ebe_ctx *e, real *blk)
 {
   decomp *d = e->d;
   if (!e->corner9) e->corner9 = ps_calloc((size_t)(9 * d->nslot + 1), sizeof(real));
-  for (int bi = 0; bi < d->nblock; bi++) {
+  const int stored = e->capture == EBE_CAPTURE_BLOCKS && e->captured == EBE_CAPTURE_BLOCKS;
+  if (!stored && e->capture) e->captured = 0;   /* corner9 is overwritten below */
+  for (int bi = 0; bi < d->nblock && !stored; bi++) {
     elem_block *b = &d->blocks[bi];
     real *c9 = e->corner9 + 9 * (size_t)b->slot0;
     const int nd = b->ndof;

@@ -22,7 +22,9 @@ typedef struct {
 typedef struct {
   decomp *d;
   real *corner;           /* 3*nslot corner results */
-  real *corner9;          /* 9*nslot corner 3x3 blocks (ebe_diag_blocks; allocated on first use) */
+  real *corner9;          /* per slot: 3x3 diagonal block (9) or diagonal (3) of K_e, see capture */
+  int capture;            /* 0, or EBE_CAPTURE_DIAG / _BLOCKS: the element pass also stores them */
+  int captured;           /* what corner9 holds for the element matrices now stored */
   int nload;
   ebe_load *loads;
   real **pe, **ce, **cv;  /* per block: pressure, drag coefficient, c*v_air per element (NULL: none) */
@@ -31,7 +33,13 @@ typedef struct {
   double *thread_cpu;     /* per-thread CPU seconds in the element phase */
 } ebe_ctx;
 
+enum { EBE_CAPTURE_DIAG = 1, EBE_CAPTURE_BLOCKS = 2 };
+
 int ebe_create(decomp *d, ebe_ctx **e);
+/* Ask the element pass to store, beside each K_e, its node diagonal (EBE_CAPTURE_DIAG) or
+ * 3x3 node-diagonal blocks (EBE_CAPTURE_BLOCKS) while K_e is in cache; ebe_diag and
+ * ebe_diag_blocks then gather those instead of reading every K_e again (0: off). */
+void ebe_set_capture(ebe_ctx *e, int what);
 void ebe_destroy(ebe_ctx **e);
 
 /* Replace the element loads by those of step s of model m (collective-free). */

@@ -143,7 +143,12 @@ static void op_apply(void *ctx, const real *x, real *y)
 {
   run_ctx *rc = ctx;
   lidx n = rc->n;
-  for (lidx i = 0; i < n; i++) rc->xl[i] = rc->fixed[i] ? 0.0 : x[i];
+  real *xl = rc->xl, *yl = rc->yl;
+  const real *Dg = rc->Dg;
+  const unsigned char *fx = rc->fixed;
+  /* simd: gcc -O2 keeps these selects scalar otherwise (they cost 2 % of the airbag) */
+#pragma omp simd
+  for (lidx i = 0; i < n; i++) xl[i] = fx[i] ? 0.0 : x[i];
   timing_start(PH_GMRES_HALO);
   comm_localize(rc->t, rc->xl, 3);
   timing_stop(PH_GMRES_HALO);
@@ -153,7 +158,8 @@ static void op_apply(void *ctx, const real *x, real *y)
   timing_start(PH_GMRES_HALO);
   comm_globalize(rc->t, rc->yl, 3);
   timing_stop(PH_GMRES_HALO);
-  for (lidx i = 0; i < n; i++) y[i] = rc->fixed[i] ? x[i] : rc->yl[i] + rc->Dg[i] * x[i];
+#pragma omp simd
+  for (lidx i = 0; i < n; i++) y[i] = fx[i] ? x[i] : yl[i] + Dg[i] * x[i];
 }
 
 static void op_precond(void *ctx, const real *x, real *y)
@@ -248,6 +254,9 @@ static void step_setup(run_ctx *rc, int s)
     if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
       rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi: 2000 */
   }
+  /* the element pass stores what the preconditioner needs while K_e is in cache */
+  ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI ? EBE_CAPTURE_BLOCKS
+                         : rc->so.precond == PRECOND_JACOBI ? EBE_CAPTURE_DIAG : 0);
 }
 
 /* ---------- one Newton solve for the increment t0 -> t0+dt ---------- */

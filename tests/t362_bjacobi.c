@@ -9,6 +9,8 @@
  *  - jacobi: M^-1 = 1 / diag(A), 1 at fixed dofs (the study's method, bit for bit);
  *  - both precondition GMRES to the same solution (1e-6 relative at rtol 1e-9), and block
  *    Jacobi needs no more iterations than point Jacobi on this patch;
+ *  - with the element pass capturing the diagonals / blocks (ebe_set_capture, as runs do),
+ *    both preconditioners are bit for bit those built from the stored K_e afterwards;
  *  - block3_inverse: a nonsymmetric block times its inverse is I to 1e-13; fixed
  *    components give identity rows and columns; a singular (rank-1, cable-like) block
  *    falls back to point Jacobi and reports it. */
@@ -95,6 +97,19 @@ int main(int argc, char **argv)
     }
   MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, p.comm);
   if (!(worst <= 1e-10)) FAIL("|M^-1 B - I| = %.3e on %d ranks", worst, p.nranks);
+
+  /* the element pass's capture gives the very same preconditioners */
+  for (int what = EBE_CAPTURE_DIAG; what <= EBE_CAPTURE_BLOCKS; what++) {
+    ebe_precond *ref = what == EBE_CAPTURE_DIAG ? &pj : &bj, cp = {0};
+    ebe_set_capture(p.e, what);
+    if (ebe_force_for_elems(p.e, p.u, p.v, 1.0, 0.0, 1, p.F) != KERN_OK) FAIL("element pass");
+    if (p.e->captured != what) FAIL("capture %d not recorded", what);
+    ebe_precond_setup(&cp, ref->kind, p.e, p.d->trace, p.n, p.Dg, p.fixed);
+    size_t nv = (size_t)(what == EBE_CAPTURE_DIAG ? 1 : 3) * (size_t)p.n;
+    if (memcmp(cp.inv, ref->inv, nv * sizeof(real))) FAIL("captured %s differs from the stored K_e's", what == EBE_CAPTURE_DIAG ? "diagonal" : "blocks");
+    ebe_precond_free(&cp);
+  }
+  ebe_set_capture(p.e, 0);
 
   /* both precondition GMRES to the same solution */
   real *b = calloc((size_t)p.n + 1, sizeof(real)), *x1 = calloc((size_t)p.n + 1, sizeof(real)),

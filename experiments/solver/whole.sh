@@ -7,7 +7,7 @@
 #   SCENES=airbag AIRBAG_ARGS="--n 20 --steps 20" sh experiments/solver/whole.sh    # quick look
 #
 # Environment: SCENES ("airbag g12"), AIRBAG_ARGS ("" = the scene defaults: n 50, 500 steps),
-# G12_ARGS ("--steps 10"), PRECONDS ("jacobi amg"), RANKS ("1 2"), FORCING ("ew"),
+# G12_ARGS ("--steps 10"), PRECONDS ("jacobi bjacobi amg"), RANKS ("1 2"), FORCING ("ew"),
 # PARASOL_COMMIT (the commit the binary was built from, for the rows), LIMIT (seconds of wall
 # per run, default 0 = none; a run cut by it is a row with
 # status "timeout" and no figures), PARASOL (binary), OUT (results directory).
@@ -20,7 +20,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 SCENES=${SCENES:-airbag g12}
 AIRBAG_ARGS=${AIRBAG_ARGS:-}
 G12_ARGS=${G12_ARGS:---steps 10}
-PRECONDS=${PRECONDS:-jacobi amg}
+PRECONDS=${PRECONDS:-jacobi bjacobi amg}
 RANKS=${RANKS:-1 2}
 FORCING=${FORCING:-ew}
 LIMIT=${LIMIT:-0}
