@@ -19,6 +19,7 @@
  * BoomerAMG sees a copy made at set-up (amg_setup), so a lagged hierarchy stays the
  * preconditioner it was while amg_assemble keeps the values current for amg_matvec. */
 #include "amg.h"
+#include "ebe.h"
 #include "error.h"
 #include "timing.h"
 
@@ -559,11 +560,9 @@ int amg_assemble(amg *a, const real *Dg, const unsigned char *fixed)
       for (int c = 0; c < nn; c++) {
         real *B = V + 9 * (size_t)p[c];
         const real *fx = a->fixl + 3 * (size_t)cn[c];
-        for (int ra = 0; ra < 3; ra++) {
-          const real *kr = Ke + (size_t)(3 * r + ra) * nd + 3 * c;
+        for (int ra = 0; ra < 3; ra++)
           for (int cb = 0; cb < 3; cb++)
-            if (fx[cb] == 0.0) B[3 * ra + cb] += kr[cb];
-        }
+            if (fx[cb] == 0.0) B[3 * ra + cb] += Ke[ebe_kidx(nd, 3 * r + ra, 3 * c + cb)];
       }
     }
   }

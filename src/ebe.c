@@ -250,9 +250,10 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     {
       double c0 = thread_cpu_now();
       real ue[KERN_MAX_DOF], ve[KERN_MAX_DOF], Fe[KERN_MAX_DOF];
+      real Kt[KERN_MAX_DOF * KERN_MAX_DOF];   /* row-major, as the kernels write it */
 #pragma omp for schedule(static)
       for (lidx i = 0; i < b->nelem; i++) {
-        real *Ke = want_K ? b->K + (size_t)i * nd * nd : NULL;
+        real *Ke = want_K ? Kt : NULL;
         elem_local(b, i, u, ue);
         int st;
         if (b->type == ELEM_T3D2) {
@@ -264,7 +265,12 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
-        if (Ke && cap) diag_of(Ke, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
+        if (Ke) {
+          if (cap) diag_of(Ke, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
+          real *Ks = b->K + (size_t)i * nd * nd;
+          for (int r = 0; r < nd; r++)
+            for (int c = 0; c < nd; c++) Ks[ebe_kidx(nd, r, c)] = Kt[r * nd + c];
+        }
       }
       e->thread_cpu[omp_get_thread_num()] += thread_cpu_now() - c0;
     }
@@ -287,27 +293,27 @@ real ebe_force_scale2(const ebe_ctx *e)
   return s;
 }
 
-/* ye = Ke xe, Ke row-major nd x nd (nd = 3 nnode). Four rows at a time: four independent
- * sums per pass over xe (one sum's adds wait on each other); each row is still summed left
- * to right, so the bits are those of the plain loop. always_inline, and called below with
- * nnode a constant per element type, so every type gets fully unrolled loops: with a
- * run-time nd the 5000 M3D4 of the 50x50 airbag took 0.43 ms per product, 0.31 ms with
- * nd = 12 known to the compiler (microbenchmark of the same loops). */
+/* ye = Ke xe, Ke in the panel layout of ebe_kidx (nd = 3 nnode). Each panel's four rows
+ * are four independent sums fed by one contiguous load per column (vectorizable: 2 lanes
+ * with SSE2, 4 with AVX2); each row is still summed left to right over c, so the bits are
+ * those of the plain row loop whatever the vector width. always_inline, called with nnode
+ * a constant per element type, so the loops unroll fully. Measured on the 5000 M3D4 of the
+ * 50x50 airbag: docs/SOLVER.md. */
 static inline __attribute__((always_inline)) void elem_matvec(const int nnode, const real *Ke,
                                                              const real *xe, real *ye)
 {
-  const int nd = 3 * nnode;
-  int r = 0;
-  for (; r + 4 <= nd; r += 4) {
-    const real *k0 = Ke + (size_t)r * nd, *k1 = k0 + nd, *k2 = k1 + nd, *k3 = k2 + nd;
-    real s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  const int nd = 3 * nnode, full = nd & ~3;
+  for (int r = 0; r < full; r += 4) {
+    const real *pk = Ke + (size_t)r * nd;
+    real s[4] = {0, 0, 0, 0};
     for (int c = 0; c < nd; c++) {
       const real xc = xe[c];
-      s0 += k0[c] * xc; s1 += k1[c] * xc; s2 += k2[c] * xc; s3 += k3[c] * xc;
+#pragma omp simd
+      for (int q = 0; q < 4; q++) s[q] += pk[4 * c + q] * xc;
     }
-    ye[r] = s0; ye[r + 1] = s1; ye[r + 2] = s2; ye[r + 3] = s3;
+    ye[r] = s[0]; ye[r + 1] = s[1]; ye[r + 2] = s[2]; ye[r + 3] = s[3];
   }
-  for (; r < nd; r++) {
+  for (int r = full; r < nd; r++) {
     const real *row = Ke + (size_t)r * nd;
     real s = 0;
     for (int c = 0; c < nd; c++) s += row[c] * xe[c];
@@ -354,7 +360,15 @@ static inline __attribute__((always_inline)) void block_scatter(const elem_block
   case 4: { const int nn_ = 4; CALL; } break; case 9: { const int nn_ = 9; CALL; } break; \
   default: { const int nn_ = (NN); CALL; } break; }
 
-void ebe_apply(ebe_ctx *e, const real *x, real *y)
+/* x86-64: an AVX2 clone beside the baseline one, picked at load time (ifunc); the same
+ * additions in the same order, no FMA (not in the "avx2" target), so the same bits. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(PARASOL_NO_CLONES)
+#define EBE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define EBE_CLONES
+#endif
+
+EBE_CLONES void ebe_apply(ebe_ctx *e, const real *x, real *y)
 {
   decomp *d = e->d;
   const int serial = omp_get_max_threads() == 1;
@@ -389,7 +403,7 @@ void ebe_diag(ebe_ctx *e, real *diag)
     if (!corner) continue;
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
-      for (int r = 0; r < nd; r++) corner[(size_t)i * nd + r] = b->K[(size_t)i * nd * nd + (size_t)r * nd + r];
+      for (int r = 0; r < nd; r++) corner[(size_t)i * nd + r] = b->K[(size_t)i * nd * nd + ebe_kidx(nd, r, r)];
   }
   gather_for_nodes(d, e->corner, diag);
 }
@@ -411,7 +425,7 @@ void ebe_diag_blocks(ebe_ctx *e, real *blk)
       for (int a = 0; a < b->nnode; a++) {
         real *o = c9 + 9 * ((size_t)i * b->nnode + a);
         for (int r = 0; r < 3; r++)
-          for (int c = 0; c < 3; c++) o[3 * r + c] = Ke[(size_t)(3 * a + r) * nd + 3 * a + c];
+          for (int c = 0; c < 3; c++) o[3 * r + c] = Ke[ebe_kidx(nd, 3 * a + r, 3 * a + c)];
       }
     }
   }
