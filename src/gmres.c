@@ -22,9 +22,11 @@
  *   preconditioner application per cycle, since M^-1 is linear (no flexible variant).
  *
  * Stopping. tol = max(rtol ||b||, atol). The Givens estimate |g_{j+1}| <= tol ends a cycle
- * early; convergence is only declared on the TRUE residual ||b - A x||, recomputed at every
+ * early; convergence is declared on the TRUE residual ||b - A x||, recomputed at every
  * restart and at the end (the estimate drifts from it by round-off in long cycles). If the
- * true residual is still above tol, the next cycle starts from there.
+ * true residual is still above tol, the next cycle starts from there. With
+ * opt->trust_estimate the estimate that ended a cycle is taken as it is (one product less
+ * per solve: Newton checks its own residual anyway).
  *
  * Breakdown. h_{j+1,j} = 0 (below 1e-14 ||A M^-1 v_j||) means K_j is invariant under A M^-1:
  * if R_jj != 0 the least-squares solution is exact ("happy breakdown", treated as converged
@@ -242,6 +244,11 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
       }
     }
 
+    if (opt->trust_estimate && broke == 0 && k > 0 && fabs(g[k]) <= tol) {
+      res->rnorm = fabs(g[k]);
+      res->reason = GMRES_CONVERGED;
+      break;
+    }
     residual(op, b, x, t1, VEC(0));
     beta = sqrt(dot1(op, VEC(0), VEC(0)));
     res->rnorm = beta;

@@ -27,6 +27,9 @@ typedef struct {
   int max_it;     /* total iterations */
   int x0_zero;    /* 1: the caller promises x = 0 on entry, so r0 = b without a product
                    * (Newton's corrections start from zero: one product of ~15 per solve) */
+  int trust_estimate;  /* 1: a cycle whose Givens estimate met the tolerance is converged
+                        * without recomputing b - A x (PETSc's test; rnorm is then the
+                        * estimate). Restarts and breakdowns still use the true residual. */
 } gmres_opts;
 
 typedef struct {

@@ -404,7 +404,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
     }
     rc->res_prev = rn;
     gmres_op op = {n, op_apply, use_amg ? op_precond_amg : op_precond, op_dots, rc};
-    gmres_opts go = {eta, 0.0, rc->so.restart, rc->so.max_gmres, 1};   /* du = 0 above */
+    /* du = 0 above; the Newton test is on the true nonlinear residual, so GMRES may stop on
+     * its Givens estimate */
+    gmres_opts go = {eta, 0.0, rc->so.restart, rc->so.max_gmres, 1, 1};
     gmres_result gr;
     size_t need = gmres_work_size(n, go.restart);
     if (need > rc->gmres_work_n) {

@@ -208,7 +208,7 @@ static inline gmres_result patch_solve(patch *p, void (*pc)(void *, const real *
 {
   patch_solver s = {p, pc, pc_ctx};
   gmres_op op = {p->n, ps_apply, ps_pc, ps_dots, &s};
-  gmres_opts o = {rtol, 0.0, restart, max_it, 1};   /* x is zeroed below */
+  gmres_opts o = {rtol, 0.0, restart, max_it, 1, 0};   /* x is zeroed below */
   gmres_result r;
   real *work = malloc(sizeof(real) * gmres_work_size(p->n, restart));
   for (lidx i = 0; i < p->n; i++) x[i] = 0.0;

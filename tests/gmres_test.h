@@ -77,7 +77,7 @@ static inline gmres_result test_solve(test_mat *M, int jacobi, const real *b, re
                                real atol, int restart, int max_it)
 {
   gmres_op op = test_op(M, jacobi);
-  gmres_opts o = { rtol, atol, restart, max_it, 0 };
+  gmres_opts o = { rtol, atol, restart, max_it, 0, 0 };
   gmres_result r;
   real *work = malloc(sizeof *work * gmres_work_size(M->n, restart));
   int e = gmres_solve(&op, b, x, &o, work, &r);

@@ -1,7 +1,9 @@
 /* t303_gmres_laplace: 1-D Laplacian tridiag(-1, 2, -1), rows scaled by factors from 1 to 10
  * (so Jacobi has something to undo). GMRES(30) with and without Jacobi reaches
  * rtol 1e-8 in the TRUE residual; Jacobi needs fewer iterations; full GMRES with Jacobi
- * takes at most n iterations. */
+ * takes at most n iterations. With x0_zero and trust_estimate (Newton's options) the same
+ * solve takes the same iterations and exactly two products fewer (r0 = b, no final true
+ * residual), and its true residual is within 10 % of the tolerance it reports meeting. */
 #include "gmres_test.h"
 
 int main(void)
@@ -29,6 +31,26 @@ int main(void)
   }
   if (its[1] >= its[0]) FAIL("Jacobi took %d iterations, none %d: no gain", its[1], its[0]);
 
+  for (int i = 0; i < N; i++) x[i] = 0;
+  M.napply = 0;
+  gmres_result full = test_solve(&M, 1, b, x, 1e-6, 0, 30, 20000);
+  int nfull = M.napply;
+  for (int i = 0; i < N; i++) x[i] = 0;
+  M.napply = 0;
+  {
+    gmres_op op = test_op(&M, 1);
+    gmres_opts o = { 1e-6, 0, 30, 20000, 1, 1 };
+    gmres_result rt;
+    real *work = malloc(sizeof *work * gmres_work_size(N, 30));
+    if (gmres_solve(&op, b, x, &o, work, &rt)) FAIL("gmres_solve: %s", ps_errmsg());
+    free(work);
+    if (rt.reason != GMRES_CONVERGED || rt.iterations != full.iterations)
+      FAIL("trusted estimate: %s after %d iterations, the checked solve %d", gmres_reason_name(rt.reason),
+           rt.iterations, full.iterations);
+    if (M.napply != nfull - 2) FAIL("trusted estimate: %d products, the checked solve %d", M.napply, nfull);
+    real tr = test_true_residual(&M, b, x);
+    if (!(rt.rnorm <= 1e-6 * bn) || tr > 1.1e-6 * bn) FAIL("trusted estimate %g, true residual %g, tol %g", rt.rnorm, tr, 1e-6 * bn);
+  }
   for (int i = 0; i < N; i++) x[i] = 0;
   gmres_result r = test_solve(&M, 1, b, x, 1e-8, 0, N, N);
   if (r.reason != GMRES_CONVERGED) FAIL("full GMRES+Jacobi: %s after %d", gmres_reason_name(r.reason), r.iterations);

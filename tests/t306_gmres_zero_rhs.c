@@ -29,7 +29,7 @@ int main(void)
   if (r.reason != GMRES_DIVERGED_ITS || r.iterations != 0) FAIL("max_it 0: %s after %d", gmres_reason_name(r.reason), r.iterations);
 
   gmres_op op = test_op(&M, 0);
-  gmres_opts o = { 1e-8, 0, 0, 10, 0 };
+  gmres_opts o = { 1e-8, 0, 0, 10, 0, 0 };
   real work[64];
   if (gmres_solve(&op, b, x, &o, work, &r) != PS_EINPUT) FAIL("restart 0 accepted");
   if (!strstr(ps_errmsg(), "restart")) FAIL("restart 0: message '%s' does not name the restart", ps_errmsg());

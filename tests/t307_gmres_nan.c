@@ -19,7 +19,7 @@ int main(void)
   test_mat M = { N, NULL, lo, di, up, 0 };
   gmres_op op = test_op(&M, 0);
   op.apply = apply_nan;
-  gmres_opts o = { 1e-12, 0, 30, 100, 0 };
+  gmres_opts o = { 1e-12, 0, 30, 100, 0, 0 };
   gmres_result r;
   real *work = malloc(sizeof *work * gmres_work_size(N, 30));
   nan_after = 3;

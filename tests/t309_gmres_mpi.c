@@ -56,7 +56,7 @@ int main(int argc, char **argv)
   for (int r = 0; r < size; r++) { cnt[r] = NG / size + (r < NG % size); dsp[r] = r ? dsp[r - 1] + cnt[r - 1] : 0; }
   dist D = { dsp[rank], cnt[rank], cnt, dsp, full };
   gmres_op op = { D.n, dist_apply, dist_jacobi, dist_dots, &D };
-  gmres_opts o = { 1e-11, 0, 20, 2000, 0 };
+  gmres_opts o = { 1e-11, 0, 20, 2000, 0, 0 };
   gmres_result rp;
   real *x = calloc((size_t)D.n + 1, sizeof *x), *work = malloc(sizeof *work * gmres_work_size(D.n, 20));
   if (gmres_solve(&op, b + D.n0, x, &o, work, &rp)) FAIL("status: %s", ps_errmsg());
