@@ -230,6 +230,26 @@ static real *matrix_corners(ebe_ctx *e, const elem_block *b)
   return NULL;
 }
 
+/* The per-type dispatch: nnode a compile-time constant in each case (M3D3 3, M3D4 4,
+ * M3D9 9, T3D2 2). */
+#define EBE_TYPED(NN, CALL) switch (NN) { \
+  case 2: { const int nn_ = 2; CALL; } break; case 3: { const int nn_ = 3; CALL; } break; \
+  case 4: { const int nn_ = 4; CALL; } break; case 9: { const int nn_ = 9; CALL; } break; \
+  default: { const int nn_ = (NN); CALL; } break; }
+
+/* Kt (row-major, as the kernels write it) into the panel layout of ebe_kidx; nnode a
+ * compile-time constant through EBE_TYPED, so this is straight moves (with a run-time
+ * index per entry it cost ~0.2 us per M3D4, as much as the panels saved in the product). */
+static inline __attribute__((always_inline)) void store_panels(const int nnode, const real *Kt, real *Ks)
+{
+  const int nd = 3 * nnode, full = nd & ~3;
+  for (int r = 0; r < full; r += 4)
+    for (int c = 0; c < nd; c++)
+      for (int q = 0; q < 4; q++) Ks[(size_t)r * nd + 4 * c + q] = Kt[(r + q) * nd + c];
+  for (int r = full; r < nd; r++)
+    for (int c = 0; c < nd; c++) Ks[(size_t)r * nd + c] = Kt[r * nd + c];
+}
+
 int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cvel,
                         int want_K, real *F)
 {
@@ -268,8 +288,7 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         if (Ke) {
           if (cap) diag_of(Ke, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
           real *Ks = b->K + (size_t)i * nd * nd;
-          for (int r = 0; r < nd; r++)
-            for (int c = 0; c < nd; c++) Ks[ebe_kidx(nd, r, c)] = Kt[r * nd + c];
+          EBE_TYPED(b->nnode, store_panels(nn_, Kt, Ks))
         }
       }
       e->thread_cpu[omp_get_thread_num()] += thread_cpu_now() - c0;
@@ -352,13 +371,6 @@ static inline __attribute__((always_inline)) void block_scatter(const elem_block
     }
   }
 }
-
-/* The per-type dispatch: nnode a compile-time constant in each case (M3D3 3, M3D4 4,
- * M3D9 9, T3D2 2). */
-#define EBE_TYPED(NN, CALL) switch (NN) { \
-  case 2: { const int nn_ = 2; CALL; } break; case 3: { const int nn_ = 3; CALL; } break; \
-  case 4: { const int nn_ = 4; CALL; } break; case 9: { const int nn_ = 9; CALL; } break; \
-  default: { const int nn_ = (NN); CALL; } break; }
 
 /* x86-64: an AVX2 clone beside the baseline one, picked at load time (ifunc); the same
  * additions in the same order, no FMA (not in the "avx2" target), so the same bits. */
