@@ -58,15 +58,16 @@ void ebe_set_capture(ebe_ctx *e, int what)
   e->capture = what;
 }
 
-/* K_e's node diagonal (3 per node) or 3x3 node-diagonal blocks (9 per node), row-major */
+/* The stored K_e's (panel layout) node diagonal (3 per node) or 3x3 node-diagonal blocks
+ * (9 per node, row-major) */
 static void diag_of(const real *Ke, int nnode, int what, real *o)
 {
   const int nd = 3 * nnode;
   for (int a = 0; a < nnode; a++)
     for (int r = 0; r < 3; r++) {
-      const real *row = Ke + (size_t)(3 * a + r) * nd + 3 * a;
-      if (what == EBE_CAPTURE_BLOCKS) { o[9 * a + 3 * r] = row[0]; o[9 * a + 3 * r + 1] = row[1]; o[9 * a + 3 * r + 2] = row[2]; }
-      else o[3 * a + r] = row[r];
+      if (what == EBE_CAPTURE_BLOCKS)
+        for (int c = 0; c < 3; c++) o[9 * a + 3 * r + c] = Ke[ebe_kidx(nd, 3 * a + r, 3 * a + c)];
+      else o[3 * a + r] = Ke[ebe_kidx(nd, 3 * a + r, 3 * a + r)];
     }
 }
 
@@ -196,8 +197,7 @@ static int membrane_elem(const elem_block *b, lidx i, const real *ue, real p, re
     for (int k = 0; k < nd; k++) Fe[k] -= fp[k];
     if (Ke) for (int k = 0; k < nd * nd; k++) Ke[k] += Kl[k];
   }
-  for (int k = 0; k < nd; k++) Fe[k] *= wK;
-  if (Ke) for (int k = 0; k < nd * nd; k++) Ke[k] *= wK;
+  for (int k = 0; k < nd; k++) Fe[k] *= wK;   /* Ke is scaled by wK as it is stored (store_panels) */
   return st;
 }
 
@@ -215,8 +215,7 @@ static int cable_elem(const elem_block *b, lidx i, const real *ue, const real *v
     for (int k = 0; k < 6; k++) Fe[k] -= fd[k];
     if (Ke) for (int k = 0; k < 36; k++) Ke[k] += cvel * Cd[k];
   }
-  for (int k = 0; k < 6; k++) Fe[k] *= wK;
-  if (Ke) for (int k = 0; k < 36; k++) Ke[k] *= wK;
+  for (int k = 0; k < 6; k++) Fe[k] *= wK;   /* Ke is scaled by wK as it is stored (store_panels) */
   return st;
 }
 
@@ -237,17 +236,19 @@ static real *matrix_corners(ebe_ctx *e, const elem_block *b)
   case 4: { const int nn_ = 4; CALL; } break; case 9: { const int nn_ = 9; CALL; } break; \
   default: { const int nn_ = (NN); CALL; } break; }
 
-/* Kt (row-major, as the kernels write it) into the panel layout of ebe_kidx; nnode a
- * compile-time constant through EBE_TYPED, so this is straight moves (with a run-time
- * index per entry it cost ~0.2 us per M3D4, as much as the panels saved in the product). */
-static inline __attribute__((always_inline)) void store_panels(const int nnode, const real *Kt, real *Ks)
+/* Ks = wK Kt: Kt row-major (as the kernels write it) into the panel layout of ebe_kidx,
+ * scaled on the way (the one pass that used to scale Kt in place), nnode a compile-time
+ * constant through EBE_TYPED. With a run-time index per entry and a separate scaling pass
+ * the layout cost ~0.2 us per M3D4, as much as the panels saved in the product. */
+static inline __attribute__((always_inline)) void store_panels(const int nnode, const real *Kt, real wK,
+                                                              real *Ks)
 {
   const int nd = 3 * nnode, full = nd & ~3;
   for (int r = 0; r < full; r += 4)
     for (int c = 0; c < nd; c++)
-      for (int q = 0; q < 4; q++) Ks[(size_t)r * nd + 4 * c + q] = Kt[(r + q) * nd + c];
+      for (int q = 0; q < 4; q++) Ks[(size_t)r * nd + 4 * c + q] = Kt[(r + q) * nd + c] * wK;
   for (int r = full; r < nd; r++)
-    for (int c = 0; c < nd; c++) Ks[(size_t)r * nd + c] = Kt[r * nd + c];
+    for (int c = 0; c < nd; c++) Ks[(size_t)r * nd + c] = Kt[r * nd + c] * wK;
 }
 
 int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cvel,
@@ -286,9 +287,9 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
         if (Ke) {
-          if (cap) diag_of(Ke, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
           real *Ks = b->K + (size_t)i * nd * nd;
-          EBE_TYPED(b->nnode, store_panels(nn_, Kt, Ks))
+          EBE_TYPED(b->nnode, store_panels(nn_, Kt, wK, Ks))
+          if (cap) diag_of(Ks, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
         }
       }
       e->thread_cpu[omp_get_thread_num()] += thread_cpu_now() - c0;
