@@ -138,6 +138,24 @@ static inline void patch_create(MPI_Comm comm, const patch_spec *s, patch *p)
   if (ebe_force_for_elems(p->e, p->u, p->v, 1.0, 0.0, 1, p->F) != KERN_OK) FAIL("element pass");
 }
 
+/* Fix component c of global node g (if this rank owns it). */
+static inline void patch_fix(patch *p, gidx g, int c);
+
+/* The tests' standard constraints and diagonal: corner pinned, an edge node's z and another's
+ * y fixed (nodes with fixed and free components), the cable ends fixed; Dg = 4 + 0.5 c +
+ * 0.01 (node mod 7), an inertia-like diagonal that varies from node to node. */
+static inline void patch_standard_setup(patch *p, const patch_spec *s)
+{
+  for (int c = 0; c < 3; c++) patch_fix(p, patch_node(s, 0, 0), c);
+  patch_fix(p, patch_node(s, s->nx, s->ny / 2), 2);
+  patch_fix(p, patch_node(s, s->nx / 2, s->ny), 1);
+  gidx nmem = (gidx)(s->nx + 1) * (s->ny + 1);
+  for (int k = 0; k < s->ncable; k++)
+    for (int c = 0; c < 3; c++) patch_fix(p, nmem + k, c);
+  for (lidx l = 0; l < p->d->nown; l++)
+    for (int c = 0; c < 3; c++) p->Dg[3 * l + c] = 4.0 + 0.5 * c + 0.01 * (real)(p->d->gnode[l] % 7);
+}
+
 static inline void patch_destroy(patch *p)
 {
   ebe_destroy(&p->e);

@@ -34,15 +34,7 @@ int main(int argc, char **argv)
   amg *a;
   if (amg_create(MPI_COMM_WORLD, p.d, &a)) FAIL("amg_create: %s", ps_errmsg());
 
-  /* corner pinned, an edge node's z fixed, the cable ends fixed */
-  for (int c = 0; c < 3; c++) patch_fix(&p, patch_node(&s, 0, 0), c);
-  patch_fix(&p, patch_node(&s, s.nx, s.ny / 2), 2);
-  patch_fix(&p, patch_node(&s, s.nx / 2, s.ny), 1);
-  gidx nmem = (gidx)(s.nx + 1) * (s.ny + 1);
-  for (int k = 0; k < s.ncable; k++)
-    for (int c = 0; c < 3; c++) patch_fix(&p, nmem + k, c);
-  for (lidx l = 0; l < p.d->nown; l++)
-    for (int c = 0; c < 3; c++) p.Dg[3 * l + c] = 4.0 + 0.5 * c + 0.01 * (real)(p.d->gnode[l] % 7);
+  patch_standard_setup(&p, &s);
   if (amg_assemble(a, p.Dg, p.fixed)) FAIL("amg_assemble: %s", ps_errmsg());
   check_product(&p, a, "first assembly");
 

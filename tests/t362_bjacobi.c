@@ -56,14 +56,7 @@ int main(int argc, char **argv)
   patch_spec s = {9, 7, 0.3, 2.0e8, 0.3, 3.0e-5, 3, 2.0e4, 2e-3, 5e-3};
   patch p;
   patch_create(MPI_COMM_WORLD, &s, &p);
-  for (int c = 0; c < 3; c++) patch_fix(&p, patch_node(&s, 0, 0), c);
-  patch_fix(&p, patch_node(&s, s.nx, s.ny / 2), 2);
-  patch_fix(&p, patch_node(&s, s.nx / 2, s.ny), 1);
-  gidx nmem = (gidx)(s.nx + 1) * (s.ny + 1);
-  for (int k = 0; k < s.ncable; k++)
-    for (int c = 0; c < 3; c++) patch_fix(&p, nmem + k, c);
-  for (lidx l = 0; l < p.d->nown; l++)
-    for (int c = 0; c < 3; c++) p.Dg[3 * l + c] = 4.0 + 0.5 * c + 0.01 * (real)(p.d->gnode[l] % 7);
+  patch_standard_setup(&p, &s);
 
   ebe_precond bj = {0}, pj = {0};
   ebe_precond_setup(&bj, PRECOND_BJACOBI, p.e, p.d->trace, p.n, p.Dg, p.fixed);

@@ -7,17 +7,17 @@
 #   - the bag inflates outward and symmetrically at first: at the first printed time the top
 #     sheet's centre (the larger node id) has u3 > 0, the bottom's u3 < 0, equal to 1e-6;
 #   - the centre nodes move by more than 1 mm during the run.
-# Measured (make demo, 2 ranks, EW forcing, damping 2000/s): 2096 increments, 95 cut-backs,
-# 19 min wall. After the first ~1 ms the two centre nodes are no longer the study's steady
+# Measured (make demo, 2 ranks, bjacobi, EW forcing, damping 2000/s, commit fb383d4): 1876
+# increments, 42 cut-backs, 361 s wall (amg: 2096 increments, 95 cut-backs, 19 min). After the first ~1 ms the two centre nodes are no longer the study's steady
 # symmetric inflation: the sheets overshoot, pass through each other (no contact) and flap by
 # 1-2 cm (an open problem, docs/SCENES.md), so the test asserts symmetry only for the early
 # inflation. Not part of `make test` or CI for its length: run it with PARASOL_LONG_TESTS=1.
 # T900_N / T900_STEPS override the mesh and step count, only to check the test itself.
 PARASOL=${PARASOL:-build/parasol}
-# The full run takes ~19 minutes on this 2-core machine (more than the whole suite may):
+# The full run takes ~6 minutes on this 2-core machine (more than the whole suite may):
 # it runs when PARASOL_LONG_TESTS=1 (and with T900_N/T900_STEPS set, to check the test).
 if [ -z "${PARASOL_LONG_TESTS:-}${T900_N:-}${T900_STEPS:-}" ]; then
-  echo "skipped: the 500-step airbag takes ~19 min on 2 cores; run with PARASOL_LONG_TESTS=1"
+  echo "skipped: the 500-step airbag takes ~6 min on 2 cores; run with PARASOL_LONG_TESTS=1"
   exit 77
 fi
 N=${T900_N:-50}
@@ -29,8 +29,9 @@ fail=0
 err() { echo "t900_airbag_demo: $*"; fail=1; }
 
 "$PARASOL" gen airbag --n "$N" --steps "$STEPS" > "$dir/airbag.inp" || { echo "gen airbag failed"; exit 1; }
-# exactly what `make demo` runs: 2 ranks x 1 thread, Eisenstat-Walker forcing
-OMP_NUM_THREADS=1 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/airbag.inp" --out "$dir/out" --forcing ew > "$dir/log" 2>&1
+# exactly what `make demo` runs: 2 ranks x 1 thread, block Jacobi, Eisenstat-Walker forcing
+OMP_NUM_THREADS=1 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/airbag.inp" --out "$dir/out" \
+  --precond bjacobi --forcing ew > "$dir/log" 2>&1
 rc=$?
 [ $rc -eq 0 ] || { err "run exited $rc"; tail -5 "$dir/log"; exit 1; }
 inc=$(sed -n 's/^verification: \([0-9]*\) increments.*/\1/p' "$dir/log")

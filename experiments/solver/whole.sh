@@ -11,7 +11,8 @@
 # PARASOL_COMMIT (the commit the binary was built from, for the rows), LIMIT (seconds of wall
 # per run, default 0 = none; a run cut by it is a row with
 # status "timeout" and no figures), PARASOL (binary), OUT (results directory).
-# Writes OUT/whole.csv and OUT/whole.txt (default experiments/solver/results/). Wall time is
+# Writes OUT/whole.csv, OUT/whole.txt and each run's timing JSON as OUT/SCENE-PRECOND-RANKS.json
+# (default experiments/solver/results/). Wall time is
 # meaningful only when nothing else runs and ranks <= cores: each row records the 1-minute
 # load average before the run.
 set -e
@@ -62,6 +63,7 @@ for scene in $SCENES; do
            .counts.steps, .counts.cutbacks, .counts.newton_iterations, .counts.gmres_iterations,
            .counts.gmres_per_newton_mean, .counts.gmres_max_per_newton, .counts.amg_setups, $l, $c] | @csv' "$js" \
           | tr -d '"' >> "$csv"
+        cp "$js" "$OUT/$scene-$pc-$p.json"   # the whole timing report, for the phases
       else
         echo "$scene,$pc,$p,$status,,,,,,,,,,,,,$l1,$commit" >> "$csv"
       fi
