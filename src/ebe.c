@@ -416,7 +416,7 @@ void ebe_diag(ebe_ctx *e, real *diag)
     if (!corner) continue;
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
-      for (int r = 0; r < nd; r++) corner[(size_t)i * nd + r] = b->K[(size_t)i * nd * nd + ebe_kidx(nd, r, r)];
+      diag_of(b->K + (size_t)i * nd * nd, b->nnode, EBE_CAPTURE_DIAG, corner + (size_t)i * nd);
   }
   gather_for_nodes(d, e->corner, diag);
 }
@@ -433,14 +433,8 @@ void ebe_diag_blocks(ebe_ctx *e, real *blk)
     const int nd = b->ndof;
     if (b->type == ELEM_MASS) { memset(c9, 0, (size_t)(9 * b->nelem) * sizeof(real)); continue; }
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
-    for (lidx i = 0; i < b->nelem; i++) {
-      const real *Ke = b->K + (size_t)i * nd * nd;
-      for (int a = 0; a < b->nnode; a++) {
-        real *o = c9 + 9 * ((size_t)i * b->nnode + a);
-        for (int r = 0; r < 3; r++)
-          for (int c = 0; c < 3; c++) o[3 * r + c] = Ke[ebe_kidx(nd, 3 * a + r, 3 * a + c)];
-      }
-    }
+    for (lidx i = 0; i < b->nelem; i++)
+      diag_of(b->K + (size_t)i * nd * nd, b->nnode, EBE_CAPTURE_BLOCKS, c9 + 9 * (size_t)i * b->nnode);
   }
 #pragma omp parallel for schedule(static) if (d->nloc >= 4 * EBE_OMP_MIN)
   for (lidx n = 0; n < d->nloc; n++) {
