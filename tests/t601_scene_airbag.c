@@ -121,7 +121,11 @@ int main(void)
           "dt %g total %g", td_data_num(&d, "DYNAMIC", 0), td_data_num(&d, "DYNAMIC", 1));
   T_CHECK(td_keyword(&d, "NO COMPRESSION", 0) != NULL, "wrinkling must be on");
   T_CHECK(td_keyword(&d, "INITIAL CONDITIONS", 0) == NULL, "no prestress by default");
-  T_CHECK(strstr(td_keyword(&d, "DYNAMIC", 0)->line, "ALPHA=-0.1") != NULL, "HHT alpha -0.1");
+  {
+    /* HHT alpha -1/3 (docs/SCENES.md: -0.1 lets the pillow collapse), written to round-trip */
+    const char *al = strstr(td_keyword(&d, "DYNAMIC", 0)->line, "ALPHA=");
+    T_CHECK(al && strtod(al + 6, NULL) == -1.0 / 3.0, "HHT alpha -1/3: '%s'", td_keyword(&d, "DYNAMIC", 0)->line);
+  }
   char lines[4][128];
   T_CHECK(td_data_lines(&d, "DLOAD", lines, 4) == 1, "one DLOAD line");
   double p = 0;

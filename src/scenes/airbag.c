@@ -7,6 +7,10 @@
  * mass matrix makes every step well-posed (no prestress needed); six statically determinate
  * constraints at the perimeter mid-points remove the rigid-body motion without any reaction
  * under the self-equilibrated pressure; light mass-proportional damping settles the bag.
+ * HHT alpha = -1/3, the most dissipative value of the method: at alpha = -0.1 and 1e-4 s the
+ * inflated pillow of the 24x24 and 50x50 bags collapses after 8-21 ms, a numerical instability
+ * of the time integration on this nonlinear problem (it holds with alpha <= -0.2 or with
+ * dt/2; measured in experiments/stability, §5).
  */
 #include <math.h>
 #include <stdio.h>
@@ -22,7 +26,7 @@ static const scene_opt airbag_opts[A_NOPT] = {
     [A_SIDE] = {"side", OPT_REAL, SCENE_FT, 0, HUGE_VAL, 1, 0, "m", "side of the square (1 ft)", NULL},
     [A_STEPS] = {"steps", OPT_INT, 500, 1, 1e9, 0, 0, "", "time steps", NULL},
     [A_DT] = {"dt", OPT_REAL, 1e-4, 0, HUGE_VAL, 1, 0, "s", "time increment", NULL},
-    [A_ALPHA] = {"alpha", OPT_REAL, -0.1, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha", NULL},
+    [A_ALPHA] = {"alpha", OPT_REAL, -1.0 / 3.0, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha (-1/3: -0.1 lets the 50x50 pillow collapse, docs/SCENES.md)", NULL},
     [A_PRESSURE] = {"pressure", OPT_REAL, 0.5 * SCENE_PSF, 0, HUGE_VAL, 0, 0, "Pa", "internal pressure (0.5 lbf/ft^2)", NULL},
     [A_RAMP] = {"ramp", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "pressure ramp time (0: applied at once, as the study)", NULL},
     [A_THICK] = {"thickness", OPT_REAL, 3.048e-5, 0, HUGE_VAL, 1, 0, "m", "membrane thickness (0.0001 ft)", NULL},
