@@ -61,6 +61,7 @@ typedef struct {
   int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
   int amg_last_its;            /* GMRES iterations of the last solve, -1 before the first */
   real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
+  real disp_floor;             /* smallest displacement scale of the correction test (below) */
   /* current increment's coefficients */
   hht_params hp;
   real alpha, cv;
@@ -346,8 +347,11 @@ static int newton(run_ctx *rc, real t1, real ramp)
     rc->last_res = rn / ref;
     if (rc->trace_newton && rc->rank == 0)
       fprintf(stderr, "  newton %d: |G|/ref %.3e  |du| %.3e  |u1-u0| %.3e\n", k, rn / ref, dun, incn);
+    /* the correction is measured against the increment, or against 1e-3 of the model's
+     * size when the increment is smaller than that (a structure at rest: a bag that has
+     * settled would otherwise need |du| <= tol |u1 - u0| -> 0 and fail, docs/THEORY.md) */
     int conv = rn <= 1e-3 * tol * ref || rn <= 1e-300 ||
-               (k > 0 && rn <= tol * ref && dun <= tol * fmax(incn, 1e-300));
+               (k > 0 && rn <= tol * ref && dun <= tol * fmax(incn, rc->disp_floor));
     if (conv) return INC_OK;
     /* Backtracking: a Newton step that multiplied the residual (a flat membrane's first
      * step overshoots by orders of magnitude) is halved, up to 6 times, until the
@@ -548,6 +552,18 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   ebe_create(d, &rc->e);
   rc->amg_last_its = -1;
   rc->trace_newton = getenv("PARASOL_TRACE_NEWTON") != NULL;
+  {
+    /* 1e-3 of the reference configuration's bounding-box diagonal per node, as a norm over
+     * the nodes (a field of that size at every node); 0 for a single point */
+    real lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, L2 = 0;
+    for (gidx i = 0; i < m->nnode; i++)
+      for (int c = 0; c < 3; c++) {
+        lo[c] = fmin(lo[c], m->X[3 * i + c]);
+        hi[c] = fmax(hi[c], m->X[3 * i + c]);
+      }
+    for (int c = 0; c < 3 && m->nnode > 0; c++) L2 += (hi[c] - lo[c]) * (hi[c] - lo[c]);
+    rc->disp_floor = fmax(1e-3 * sqrt(L2 * (real)m->nnode), 1e-300);
+  }
   rc->inject_rank = -1;
   const char *inj = getenv("PARASOL_INJECT_INVERTED");
   if (inj && sscanf(inj, "%d:%lld", &rc->inject_rank, &rc->inject_inc) != 2) rc->inject_rank = -1;

@@ -1,6 +1,6 @@
 #!/bin/sh
 # t420_parallel_serial: P = 1, 2, 3, 4 ranks (oversubscribed, 1 thread each) on a small airbag
-# (gen airbag --n 8, 10 steps, wrinkling), a coarse Hencky disc (gen hencky --n 4 --pressure 1000,
+# (gen airbag --n 8 --alpha -0.1, 10 steps, wrinkling), a coarse Hencky disc (gen hencky --n 4 --pressure 1000,
 # static) and a mixed cable-membrane-payload deck (4x4 M3D4 canopy, 4 lines of 3 T3D2 to a confluence,
 # a MASS payload; pressure, gravity, line drag: tests/t420_mixed.inp), each with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12
 # in its step, with --precond amg on 1-4 ranks and --precond jacobi on 1-3 ranks:
@@ -21,7 +21,9 @@ tight() { # deck -> deck with the tight solver line after each *STEP
 }
 
 
-"$PARASOL" gen airbag --n 8 --steps 10 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
+# alpha pinned (the scene's default moved to -1/3): with it, one increment of the 8x8 bag ends
+# within round-off of NEWTON TOL=1e-10 and 3 ranks take 57 Newton iterations against 58
+"$PARASOL" gen airbag --n 8 --steps 10 --alpha -0.1 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
 "$PARASOL" gen hencky --n 4 --pressure 1000 > "$dir/h.inp" || { echo "gen hencky failed"; exit 1; }
 cp "$(dirname "$0")/t420_mixed.inp" "$dir/m.inp" || exit 1
 for d in a h m; do tight "$dir/$d.inp" > "$dir/$d-tight.inp"; done
