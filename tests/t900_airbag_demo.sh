@@ -10,13 +10,12 @@
 #     end the top centre's u3 stays within 1 % of its final value, which is 0.2 to 0.3 of the side.
 # Measured (4035e4f + alpha -1/3, 2 ranks, bjacobi, EW): 505 increments, 1868 Newton
 # iterations, 52 s wall; the top centre settles at 76.9 mm, asymmetry at most 2e-10.
-# Not part of `make test` or CI for its length: run it with PARASOL_LONG_TESTS=1.
 # T900_N / T900_STEPS override the mesh and step count, only to check the test itself.
 PARASOL=${PARASOL:-build/parasol}
-# The full run takes ~1 minute of both cores (the rest of the suite ~4):
-# it runs when PARASOL_LONG_TESTS=1 (and with T900_N/T900_STEPS set, to check the test).
-if [ -z "${PARASOL_LONG_TESTS:-}${T900_N:-}${T900_STEPS:-}" ]; then
-  echo "skipped: the 500-step airbag takes ~1 min of both cores; run with PARASOL_LONG_TESTS=1"
+# The full run takes ~1 minute of both cores (third session: 6 min, so it was opt-in); it is
+# part of `make test` and CI now. PARASOL_SKIP_LONG_TESTS=1 skips it.
+if [ -n "${PARASOL_SKIP_LONG_TESTS:-}" ] && [ -z "${T900_N:-}${T900_STEPS:-}" ]; then
+  echo "skipped: PARASOL_SKIP_LONG_TESTS is set (the 500-step airbag takes ~1 min of both cores)"
   exit 77
 fi
 N=${T900_N:-50}
