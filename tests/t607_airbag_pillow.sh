@@ -17,24 +17,7 @@ mpirun --oversubscribe -np 2 "$PARASOL" run "$T/bag.inp" --out "$T/out" --precon
   > "$T/log" 2>&1 || { tail -5 "$T/log"; fail "run exited non-zero"; }
 h="$T/out/history-CENTER.csv"
 [ -s "$h" ] || fail "no history-CENTER.csv"
-awk -F, -v L=0.3048 '
-  function abs(x) { return x < 0 ? -x : x }
-  NR == 1 { next }
-  { if ($1 != t) { t = $1; cnt = 0 }
-    cnt++
-    if (cnt == 1) { id1 = $2; z1 = $5; next }
-    top = ($2 + 0 > id1 + 0) ? $5 : z1; bot = ($2 + 0 > id1 + 0) ? z1 : $5
-    if (!(top > 0 && bot < 0) || abs(top + bot) > 1e-6 * abs(top)) {
-      printf "t=%s: top u3 %.9g, bottom u3 %.9g: not a symmetric inflation\n", t, top, bot; bad = 1; exit }
-    n++; tt[n] = t + 0; zz[n] = top }
-  END { if (bad) exit 1
-        if (n < 30) { print "only " n " printed times"; exit 1 }
-        zf = zz[n]
-        if (zf < 0.2 * L || zf > 0.3 * L) { printf "final top u3 %.6g m: not a pillow (0.2..0.3 L)\n", zf; exit 1 }
-        for (i = 1; i <= n; i++)
-          if (tt[i] >= 0.01 - 1e-9 && abs(zz[i] - zf) > 0.01 * zf) {
-            printf "t=%.6g: top u3 %.6g m, final %.6g m: the pillow does not hold\n", tt[i], zz[i], zf; exit 1 } }' \
-  "$h" > "$T/check" || fail "$(cat "$T/check")"
+awk -F, -v L=0.3048 -v nmin=30 -f "$(dirname "$0")/pillow.awk" "$h" > "$T/check" || fail "$(cat "$T/check")"
 inc=$(sed -n 's/^verification: \([0-9]*\) increments, \([0-9]*\) Newton.*/\1/p' "$T/log")
 nwt=$(sed -n 's/^verification: \([0-9]*\) increments, \([0-9]*\) Newton.*/\2/p' "$T/log")
 [ -n "$inc" ] && [ -n "$nwt" ] || fail "no verification line"

@@ -36,23 +36,6 @@ inc=$(sed -n 's/^verification: \([0-9]*\) increments.*/\1/p' "$dir/log")
 [ -n "$inc" ] && [ "$inc" -ge "$STEPS" ] || err "verification line: $(grep '^verification' "$dir/log")"
 h="$dir/out/history-CENTER.csv"
 [ -s "$h" ] || { err "no history-CENTER.csv"; exit 1; }
-awk -F, -v tend="$(awk -v s="$STEPS" 'BEGIN { print s * 1e-4 }')" -v L=0.3048 '
-  function abs(x) { return x < 0 ? -x : x }
-  NR == 1 { if ($0 != "time,node,u1,u2,u3") { print "bad header " $0; bad = 1 }; next }
-  { for (k = 1; k <= 5; k++) if ($k !~ /^-?[0-9.]+([eE][-+]?[0-9]+)?$/) { print "row " NR ": non-finite or malformed " $k; bad = 1; exit }
-    if ($1 != t) { if (cnt % 2) { print "time " t ": " cnt " rows"; bad = 1 }; t = $1; cnt = 0 }
-    cnt++
-    if (cnt == 1) { id1 = $2; z1 = $5; next }
-    top = ($2 + 0 > id1 + 0) ? $5 : z1; bot = ($2 + 0 > id1 + 0) ? z1 : $5
-    if (!(top > 0 && bot < 0)) { printf "t=%s: top u3 %.6g, bottom u3 %.6g (want top > 0 > bottom)\n", t, top, bot; bad = 1; exit }
-    if (abs(top + bot) > 1e-6 * abs(top)) { printf "t=%s: asymmetric inflation, u3 top %.17g, bottom %.17g\n", t, top, bot; bad = 1; exit }
-    n++; tt[n] = t + 0; zz[n] = top; lt = t }
-  END { if (bad) exit 1
-        if (abs(lt - tend) > 1e-9) { print "last time " lt ", want " tend; exit 1 }
-        zf = zz[n]
-        if (zf < 0.2 * L || zf > 0.3 * L) { printf "final top u3 %.6g m: not a pillow (0.2..0.3 L)\n", zf; exit 1 }
-        for (i = 1; i <= n; i++)
-          if (tt[i] >= 0.01 - 1e-9 && abs(zz[i] - zf) > 0.01 * zf) {
-            printf "t=%.6g: top u3 %.6g m, final %.6g m: the pillow does not hold\n", tt[i], zz[i], zf; exit 1 } }' \
-  "$h" > "$dir/check" || err "$(cat "$dir/check")"
+awk -F, -v L=0.3048 -v tend="$(awk -v s="$STEPS" 'BEGIN { print s * 1e-4 }')" \
+  -f "$(dirname "$0")/pillow.awk" "$h" > "$dir/check" || err "$(cat "$dir/check")"
 exit $fail
