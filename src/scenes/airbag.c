@@ -8,9 +8,9 @@
  * constraints at the perimeter mid-points remove the rigid-body motion without any reaction
  * under the self-equilibrated pressure; light mass-proportional damping settles the bag.
  * HHT alpha = -1/3, the most dissipative value of the method: at alpha = -0.1 and 1e-4 s the
- * inflated pillow of the 24x24 and 50x50 bags collapses after 8-21 ms, a numerical instability
- * of the time integration on this nonlinear problem (it holds with alpha <= -0.2 or with
- * dt/2; measured in experiments/stability, §5).
+ * inflated pillow of the 24x24 and 50x50 bags collapses after 8-22 ms, a numerical instability
+ * of the time integration on this nonlinear problem (the 24x24 bag holds with alpha -0.2 or
+ * with dt/2 too; experiments/stability/pillow.sh, docs/EXPERIMENTS.md §5b).
  */
 #include <math.h>
 #include <stdio.h>
