@@ -9,7 +9,8 @@
 #   - the pillow holds (it collapsed with the old alpha -0.1, docs/SCENES.md): from 10 ms to the
 #     end the top centre's u3 stays within 1 % of its final value, which is 0.2 to 0.3 of the side.
 # Measured (4035e4f + alpha -1/3, 2 ranks, bjacobi, EW): 505 increments, 1868 Newton
-# iterations, 52 s wall; the top centre settles at 76.9 mm, asymmetry at most 2e-10.
+# iterations, 52 s wall; the top centre settles at 76.9 mm, asymmetry at most 2e-10 (make demo
+# of eac7b7f, with the correction floor: 1799 Newton iterations, 48 s, asymmetry 8.6e-9).
 # T900_N / T900_STEPS override the mesh and step count, only to check the test itself.
 PARASOL=${PARASOL:-build/parasol}
 # The full run takes ~1 minute of both cores (third session: 6 min, so it was opt-in); it is
