@@ -383,10 +383,11 @@ static int newton(run_ctx *rc, real t1, real ramp)
       if (ae) return INC_LINEAR;
     }
     timing_start(PH_GMRES);
+    int fresh = 0;   /* AMG: the hierarchy was built for this matrix */
     if (use_amg) {
-      if (amg_should_rebuild(rc->amg, rc->amg_last_its) && amg_setup(rc->amg) != PS_OK) {
-        timing_stop(PH_GMRES);
-        return INC_LINEAR;
+      if (amg_should_rebuild(rc->amg, rc->amg_last_its)) {
+        if (amg_setup(rc->amg) != PS_OK) { timing_stop(PH_GMRES); return INC_LINEAR; }
+        fresh = 1;
       }
     } else {
       ebe_precond_setup(&rc->pc, rc->so.precond, rc->e, rc->t, n, rc->Dg, rc->fixed);
@@ -419,6 +420,17 @@ static int newton(run_ctx *rc, real t1, real ramp)
       rc->gmres_work_n = need;
     }
     gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
+    if (use_amg && !fresh && gr.reason == GMRES_DIVERGED_ITS) {
+      /* a lagged hierarchy that left GMRES at its cap gives a poor Newton step: rebuild it
+       * and solve again (the airbag's first 20 steps: 887 Newton iterations, 9 cut-backs and
+       * 98 GMRES iterations per Newton iteration with the lagged solves kept, against 569, 4
+       * and 17 rebuilding every time; docs/SOLVER.md) */
+      rc->gmres_its_inc += gr.iterations;
+      timing_count(CNT_GMRES, gr.iterations);
+      if (amg_setup(rc->amg) != PS_OK) { timing_stop(PH_GMRES); return INC_LINEAR; }
+      memset(rc->du, 0, (size_t)n * sizeof(real));
+      gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
+    }
     timing_stop(PH_GMRES);
     rc->amg_last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
     if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
