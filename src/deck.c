@@ -1028,7 +1028,7 @@ static int kw_solver(deck *d, solver_opts *o)
   const char *p = param_get(d, "PRECONDITIONER");
   if (p) {
     o->precond = precond_from_name(p);
-    if (!o->precond) return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI, BJACOBI or AMG", p);
+    if (!o->precond) return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI, BJACOBI, TWOLEVEL or AMG", p);
   }
   return 0;
 }

@@ -18,6 +18,7 @@
 #include "ebe.h"
 #include "amg.h"
 #include "precond.h"
+#include "coarse.h"
 #include "checkpoint.h"
 #include "error.h"
 #include "gmres.h"
@@ -56,6 +57,11 @@ typedef struct {
   gidx ncl; lidx *cl_dof; real *cl_val; int *cl_amp;
   solver_opts so;
   amg *amg;                    /* assembled K_eff + BoomerAMG (precond amg), NULL otherwise */
+  coarse *cs;                  /* coarse space (precond twolevel), NULL otherwise */
+  int cs_stale;                /* the coarse space must be rebuilt before the next solve */
+  int cs_ref_its;              /* GMRES iterations of the first solve after its last set-up (-1: none yet) */
+  int cs_every, cs_mult;       /* PARASOL_COARSE_REBUILD=every; PARASOL_COARSE_CYCLE=mult */
+  real *pw;                    /* system-mode scratch of the multiplicative two-level cycle */
   int inject_rank; long long inject_inc;  /* PARASOL_INJECT_INVERTED=rank:increment (tests) */
   long long inc_global;        /* increments completed in the run */
   int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
@@ -179,6 +185,26 @@ static void op_precond_amg(void *ctx, const real *x, real *y)
   timing_stop(PH_GMRES_PRECOND);
 }
 
+/* Two-level: block Jacobi plus the coarse correction (coarse.h). Additive (default):
+ * y = Mb^-1 x + P Ac^-1 P^T x. Multiplicative (PARASOL_COARSE_CYCLE=mult): y = Mb^-1 x,
+ * then y += P Ac^-1 P^T (x - A y), one more operator product per application. */
+static void op_precond_twolevel(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  timing_start(PH_GMRES_PRECOND);
+  ebe_precond_apply(&rc->pc, x, y);
+  if (rc->cs_mult && rc->cs->ok) {
+    timing_stop(PH_GMRES_PRECOND);
+    op_apply(rc, y, rc->pw);
+    timing_start(PH_GMRES_PRECOND);
+    for (lidx i = 0; i < rc->n; i++) rc->pw[i] = x[i] - rc->pw[i];
+    coarse_correct(rc->cs, rc->pw, y);
+  } else {
+    coarse_correct(rc->cs, x, y);
+  }
+  timing_stop(PH_GMRES_PRECOND);
+}
+
 static void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out)
 {
   run_ctx *rc = ctx;
@@ -256,7 +282,8 @@ static void step_setup(run_ctx *rc, int s)
       rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi: 2000 */
   }
   /* the element pass stores what the preconditioner needs while K_e is in cache */
-  ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI ? EBE_CAPTURE_BLOCKS
+  rc->cs_stale = 1;   /* the fixed dofs may have changed: a new basis */
+  ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_TWOLEVEL ? EBE_CAPTURE_BLOCKS
                          : rc->so.precond == PRECOND_JACOBI ? EBE_CAPTURE_DIAG : 0);
 }
 
@@ -390,7 +417,20 @@ static int newton(run_ctx *rc, real t1, real ramp)
         fresh = 1;
       }
     } else {
-      ebe_precond_setup(&rc->pc, rc->so.precond, rc->e, rc->t, n, rc->Dg, rc->fixed);
+      const int two = rc->so.precond == PRECOND_TWOLEVEL;
+      ebe_precond_setup(&rc->pc, two ? PRECOND_BJACOBI : rc->so.precond, rc->e, rc->t, n, rc->Dg, rc->fixed);
+      /* reuse rule: the coarse space is kept across Newton iterations and increments and
+       * rebuilt when a solve needs more than twice (+5) the iterations of the first solve
+       * after its set-up, or stopped at the cap (docs/SOLVER.md) */
+      if (two && (rc->cs_stale || rc->cs_every || rc->cs_ref_its < 0 ||
+                  rc->amg_last_its > 2 * rc->cs_ref_its + 5)) {
+        timing_start(PH_GMRES_COARSE_SETUP);
+        coarse_setup(rc->cs, rc->u1, rc->Dg, rc->fixed);
+        timing_stop(PH_GMRES_COARSE_SETUP);
+        timing_count(CNT_COARSE_SETUPS, 1);
+        rc->cs_stale = 0;
+        rc->cs_ref_its = -1;
+      }
     }
     for (lidx i = 0; i < n; i++) { rc->gwork[i] = -rc->G[i]; rc->du[i] = 0.0; }
     /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (choice 2, gamma 0.9,
@@ -408,7 +448,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
       rc->eta_prev = eta;
     }
     rc->res_prev = rn;
-    gmres_op op = {n, op_apply, use_amg ? op_precond_amg : op_precond, op_dots, rc};
+    gmres_op op = {n, op_apply,
+                   use_amg ? op_precond_amg : rc->so.precond == PRECOND_TWOLEVEL ? op_precond_twolevel : op_precond,
+                   op_dots, rc};
     /* du = 0 above; the Newton test is on the true nonlinear residual, so GMRES may stop on
      * its Givens estimate */
     gmres_opts go = {eta, 0.0, rc->so.restart, rc->so.max_gmres, 1, 1};
@@ -433,6 +475,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
     }
     timing_stop(PH_GMRES);
     rc->amg_last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
+    if (rc->cs && rc->cs_ref_its < 0) rc->cs_ref_its = rc->amg_last_its;
     if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
     rc->gmres_its_inc += gr.iterations;
     timing_count(CNT_GMRES, gr.iterations);
@@ -579,10 +622,28 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->inject_rank = -1;
   const char *inj = getenv("PARASOL_INJECT_INVERTED");
   if (inj && sscanf(inj, "%d:%lld", &rc->inject_rank, &rc->inject_inc) != 2) rc->inject_rank = -1;
-  int need_amg = 0;
+  int need_amg = 0, need_two = 0;
   for (int s = 0; s < m->nstep; s++) {
     solver_opts so = model_solver_opts(m, s);
-    need_amg |= (o->precond != PRECOND_DEFAULT ? o->precond : so.precond) == PRECOND_AMG;
+    int pc = o->precond != PRECOND_DEFAULT ? o->precond : so.precond;
+    need_amg |= pc == PRECOND_AMG;
+    need_two |= pc == PRECOND_TWOLEVEL;
+  }
+  if (need_two) {
+    /* PARASOL_COARSE_NODES (nodes per aggregate, default 64), PARASOL_COARSE_MODES (3 or 6),
+     * PARASOL_COARSE_CYCLE (add or mult), PARASOL_COARSE_REBUILD (lag or every): experiment
+     * switches, docs/SOLVER.md */
+    const char *s;
+    int npa = (s = getenv("PARASOL_COARSE_NODES")) ? atoi(s) : 64;
+    int modes = (s = getenv("PARASOL_COARSE_MODES")) ? atoi(s) : 6;
+    rc->cs_mult = (s = getenv("PARASOL_COARSE_CYCLE")) && !strcmp(s, "mult");
+    rc->cs_every = (s = getenv("PARASOL_COARSE_REBUILD")) && !strcmp(s, "every");
+    timing_start(PH_COMM_SETUP);
+    int ce = coarse_create(d, npa, modes, &rc->cs);
+    timing_stop(PH_COMM_SETUP);
+    if (ce) { ebe_destroy(&rc->e); return ce; }
+    rc->cs_stale = 1;
+    rc->cs_ref_its = -1;
   }
   if (need_amg) {
     timing_start(PH_COMM_SETUP);
@@ -595,7 +656,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->u1 = vec(nl); rc->v1 = vec(nl); rc->a1 = vec(nl);
   rc->F = vec(nl); rc->xl = vec(nl); rc->yl = vec(nl);
   rc->G = vec(n); rc->du = vec(n); rc->Q0 = vec(n); rc->Pn = vec(n); rc->Dg = vec(n);
-  rc->gwork = vec(n); rc->fixval = vec(n);
+  rc->gwork = vec(n); rc->fixval = vec(n); rc->pw = vec(n);
   rc->fixed = ps_calloc((size_t)n + 1, 1);
   rc->M = vec(nl); rc->C = vec(nl);
 
@@ -766,6 +827,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         timing_stop(PH_IO);
         /* a restart builds its AMG hierarchy afresh: so does the run that goes on, so both
          * continue with the same bits */
+        rc->cs_stale = 1;   /* likewise the coarse space */
         if (rc->amg) {
           amg_destroy(&rc->amg);
           if (!err) err = amg_create(comm, d, &rc->amg);
@@ -791,6 +853,9 @@ done:
   free(rc->frame_times);
   free(rc->gmres_work);
   amg_destroy(&rc->amg);
+  coarse_destroy(&rc->cs);
+  free(rc->pw);
+
   ebe_destroy(&rc->e);
   return err;
 }

@@ -124,13 +124,14 @@ const char *precond_name(int precond)
   case PRECOND_JACOBI: return "jacobi";
   case PRECOND_AMG: return "amg";
   case PRECOND_BJACOBI: return "bjacobi";
+  case PRECOND_TWOLEVEL: return "twolevel";
   default: return "default";
   }
 }
 
 int precond_from_name(const char *name)
 {
-  for (int pc = PRECOND_JACOBI; pc <= PRECOND_BJACOBI; pc++)
+  for (int pc = PRECOND_JACOBI; pc <= PRECOND_TWOLEVEL; pc++)
     if (!strcasecmp(name, precond_name(pc))) return pc;
   return PRECOND_DEFAULT;
 }

@@ -55,9 +55,10 @@ typedef struct {
 } amplitude;
 
 /* jacobi: the study's point Jacobi; bjacobi: nodal 3x3 block Jacobi (both element by
- * element, no assembled matrix); amg: BoomerAMG on the assembled K_eff (docs/SOLVER.md). */
-enum { PRECOND_DEFAULT = 0, PRECOND_JACOBI, PRECOND_AMG, PRECOND_BJACOBI };
-/* "jacobi", "amg", "bjacobi" (and "default"); PRECOND_* of a name, any case, 0 if unknown */
+ * element, no assembled matrix); amg: BoomerAMG on the assembled K_eff; twolevel: block
+ * Jacobi plus an aggregation coarse space built element by element (docs/SOLVER.md). */
+enum { PRECOND_DEFAULT = 0, PRECOND_JACOBI, PRECOND_AMG, PRECOND_BJACOBI, PRECOND_TWOLEVEL };
+/* "jacobi", "amg", "bjacobi", "twolevel" (and "default"); PRECOND_* of a name, any case, 0 if unknown */
 const char *precond_name(int precond);
 int precond_from_name(const char *name);
 

@@ -92,7 +92,7 @@ static int parse_run(int argc, char **argv, run_args *a)
     else if (!strcmp(o, "--precond")) {
       NEEDV();
       a->precond = precond_from_name(v);
-      if (!a->precond) return ps_error(PS_EINPUT, "unknown preconditioner '%s' (jacobi, bjacobi or amg)", v);
+      if (!a->precond) return ps_error(PS_EINPUT, "unknown preconditioner '%s' (jacobi, bjacobi, twolevel or amg)", v);
     }
     else if (o[0] == '-') return ps_error(PS_EINPUT, "unknown option '%s' (see parasol --help)", o);
     else if (!a->deck) a->deck = o;

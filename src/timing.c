@@ -79,6 +79,7 @@ static const char *const names[PH_COUNT] = {
   [PH_GMRES_REDUCE] = "Allreduce of dots and norms",
   [PH_GMRES_PRECOND] = "preconditioner apply",
   [PH_GMRES_AMG_SETUP] = "AMG set-up",
+  [PH_GMRES_COARSE_SETUP] = "coarse space set-up",
 };
 
 static const char *const type_names[5] = { "M3D3", "M3D4", "M3D9", "T3D2", "MASS" };
@@ -91,7 +92,7 @@ const char *timing_phase_name(phase_id p)
 phase_id timing_phase_parent(phase_id p)
 {
   if (p >= PH_MAT_MEMBRANE && p <= PH_MAT_ASSEMBLE) return PH_MATRICES;
-  if (p >= PH_GMRES_MATVEC && p <= PH_GMRES_AMG_SETUP) return PH_GMRES;
+  if (p >= PH_GMRES_MATVEC && p <= PH_GMRES_COARSE_SETUP) return PH_GMRES;
   return PH_COUNT;
 }
 
@@ -259,11 +260,12 @@ enum { G_MAT, G_GMRES, G_TOTAL, G_WAIT, G_THR_IMB, G_PRED, G_N };
 
 static const char *const count_json[CNT_COUNT] = {
   "steps", "newton_iterations", "gmres_iterations", "messages", "bytes", "cutbacks",
-  "amg_setups", "elem_evals", "gmres_max_per_newton"
+  "amg_setups", "elem_evals", "gmres_max_per_newton", "coarse_setups"
 };
 static const char *const count_text[CNT_COUNT] = {
   "steps", "Newton iterations", "GMRES iterations", "messages", "bytes", "cut-backs",
-  "AMG set-ups", "element evaluations", "most GMRES iterations in one Newton iteration"
+  "AMG set-ups", "element evaluations", "most GMRES iterations in one Newton iteration",
+  "coarse space set-ups"
 };
 static int count_summed(int c) { return c == CNT_MESSAGES || c == CNT_BYTES || c == CNT_ELEM_EVALS; }
 

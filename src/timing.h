@@ -35,6 +35,7 @@ typedef enum {
   PH_GMRES_REDUCE,     /* under GMRES: Allreduce of dots and norms */
   PH_GMRES_PRECOND,    /* under GMRES: preconditioner apply */
   PH_GMRES_AMG_SETUP,  /* under GMRES: AMG hierarchy set-up */
+  PH_GMRES_COARSE_SETUP, /* under GMRES: two-level coarse space set-up (basis, A_c, LU) */
   PH_COUNT
 } phase_id;
 
@@ -42,6 +43,7 @@ typedef enum {
   CNT_STEPS = 0, CNT_NEWTON, CNT_GMRES, CNT_MESSAGES, CNT_BYTES, CNT_CUTBACKS,
   CNT_AMG_SETUPS, CNT_ELEM_EVALS,
   CNT_GMRES_MAX,       /* most GMRES iterations of one Newton solve (a maximum, not a sum) */
+  CNT_COARSE_SETUPS,   /* two-level coarse space set-ups */
   CNT_COUNT
 } count_id;
 
