@@ -70,7 +70,7 @@ static const keyword_def deck_keywords[] = {
   [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
-                                     "PRECONDITIONER"}},
+                                     "PRECONDITIONER", "FORCING"}},
   [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
   [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
 };
@@ -1030,6 +1030,11 @@ static int kw_solver(deck *d, solver_opts *o)
     o->precond = precond_from_name(p);
     if (!o->precond) return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI, BJACOBI, TWOLEVEL or AMG", p);
   }
+  const char *f = param_get(d, "FORCING");
+  if (f) {
+    o->forcing = forcing_from_name(f);
+    if (!o->forcing) return ERR("FORCING=%.40s is unknown; use EW or FIXED", f);
+  }
   return 0;
 }
 
@@ -1121,7 +1126,7 @@ static int kw_begin(deck *d)
     memset(&m->steps[m->nstep], 0, sizeof m->steps[0]);
     m->steps[m->nstep].kind = -1;
     m->steps[m->nstep].line = d->line;
-    m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT};
+    m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT};
     m->nstep++;
     d->in_step = 1; d->step_line = d->line;
     break;

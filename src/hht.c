@@ -276,6 +276,7 @@ static void step_setup(run_ctx *rc, int s)
     rc->cl_amp[rc->ncl++] = st->cloads[k].amp;
   }
   rc->so = model_solver_opts(m, s);
+  if (rc->o->forcing != FORCING_DEFAULT) rc->so.forcing = rc->o->forcing;
   if (rc->o->precond != PRECOND_DEFAULT && rc->o->precond != rc->so.precond) {
     rc->so.precond = rc->o->precond;
     if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
@@ -436,7 +437,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
     /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (choice 2, gamma 0.9,
      * with the safeguard of their paper; never tighter than the fixed tolerance) */
     real eta = rc->so.gmres_tol;
-    if (rc->o->forcing_ew) {
+    if (rc->so.forcing == FORCING_EW) {
       real e = 0.1;
       if (k > 0) {
         real r = rn / rc->res_prev;

@@ -10,7 +10,7 @@
 void model_init(model *m)
 {
   memset(m, 0, sizeof *m);
-  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT};
+  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT};
 }
 
 static void set_free(set *s, int n)
@@ -129,6 +129,22 @@ const char *precond_name(int precond)
   }
 }
 
+const char *forcing_name(int forcing)
+{
+  switch (forcing) {
+  case FORCING_FIXED: return "fixed";
+  case FORCING_EW: return "ew";
+  default: return "default";
+  }
+}
+
+int forcing_from_name(const char *name)
+{
+  for (int f = FORCING_FIXED; f <= FORCING_EW; f++)
+    if (!strcasecmp(name, forcing_name(f))) return f;
+  return FORCING_DEFAULT;
+}
+
 int precond_from_name(const char *name)
 {
   for (int pc = PRECOND_JACOBI; pc <= PRECOND_TWOLEVEL; pc++)
@@ -138,7 +154,13 @@ int precond_from_name(const char *name)
 
 solver_opts model_solver_opts(const model *m, int s)
 {
-  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_AMG};
+  /* bjacobi: the fastest preconditioner measured on every scene (docs/EXPERIMENTS.md §7:
+   * the study's airbag on 2 ranks 47.9 s, against 105.0 s with jacobi and 225.8 s with amg).
+   * The forcing stays fixed: Eisenstat-Walker is 2.6x faster on the airbag but stops each
+   * increment just inside NEWTON TOL, where the fixed tolerance overshoots by orders of
+   * magnitude (the settled catenary's end tensions then differ by 3e-5 instead of < 1e-9);
+   * decks and runs ask for it (FORCING=EW, --forcing ew). */
+  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
@@ -146,6 +168,8 @@ solver_opts model_solver_opts(const model *m, int s)
 #undef PICK
   o.precond = ss->precond != PRECOND_DEFAULT ? ss->precond
             : (ms->precond != PRECOND_DEFAULT ? ms->precond : def.precond);
+  o.forcing = ss->forcing != FORCING_DEFAULT ? ss->forcing
+            : (ms->forcing != FORCING_DEFAULT ? ms->forcing : def.forcing);
   /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
    * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton
    * count, 45 % fewer GMRES iterations). Jacobi legitimately needs ~10^3. */

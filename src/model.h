@@ -62,7 +62,14 @@ enum { PRECOND_DEFAULT = 0, PRECOND_JACOBI, PRECOND_AMG, PRECOND_BJACOBI, PRECON
 const char *precond_name(int precond);
 int precond_from_name(const char *name);
 
-/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT) means "not given here". */
+/* GMRES tolerance per Newton iteration: the fixed GMRES TOL, or the Eisenstat-Walker
+ * forcing term (never tighter than GMRES TOL). "fixed", "ew"; FORCING_* of a name, any
+ * case, 0 if unknown. */
+enum { FORCING_DEFAULT = 0, FORCING_FIXED, FORCING_EW };
+const char *forcing_name(int forcing);
+int forcing_from_name(const char *name);
+
+/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT) means "not given here". */
 typedef struct {
   real newton_tol;
   int max_iter;
@@ -70,6 +77,7 @@ typedef struct {
   int restart;
   int max_gmres;
   int precond;
+  int forcing;
 } solver_opts;
 
 typedef struct {

@@ -21,7 +21,7 @@
 
 typedef struct {
   const char *deck, *out, *balance, *timing_json, *restart, *weights;
-  int threads, bind, quiet, checkpoint_every, precond, forcing_ew, progress;
+  int threads, bind, quiet, checkpoint_every, precond, forcing, progress;
 } run_args;
 
 static int rank_of(void) { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
@@ -85,9 +85,8 @@ static int parse_run(int argc, char **argv, run_args *a)
     else if (!strcmp(o, "--progress")) a->progress = 1;
     else if (!strcmp(o, "--forcing")) {
       NEEDV();
-      if (!strcasecmp(v, "ew")) a->forcing_ew = 1;
-      else if (!strcasecmp(v, "fixed")) a->forcing_ew = 0;
-      else return ps_error(PS_EINPUT, "unknown --forcing '%s' (fixed or ew)", v);
+      a->forcing = forcing_from_name(v);
+      if (!a->forcing) return ps_error(PS_EINPUT, "unknown --forcing '%s' (fixed or ew)", v);
     }
     else if (!strcmp(o, "--precond")) {
       NEEDV();
@@ -123,8 +122,9 @@ static void print_header(const model *m, const run_args *a, int nranks, int nthr
   model_type_counts(m, cnt);
   printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
   int pc = a->precond != PRECOND_DEFAULT ? a->precond : model_solver_opts(m, 0).precond;
-  printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s%s\n", nranks, nthreads, a->balance,
-         precond_name(pc), a->forcing_ew ? "   forcing: Eisenstat-Walker" : "");
+  int fo = a->forcing != FORCING_DEFAULT ? a->forcing : model_solver_opts(m, 0).forcing;
+  printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s   forcing: %s\n", nranks, nthreads,
+         a->balance, precond_name(pc), fo == FORCING_EW ? "Eisenstat-Walker" : "fixed GMRES TOL");
   printf("  %s\n", topoline);
   if (bindnote[0]) printf("  %s\n", bindnote);
   if (warn && warn[0]) printf("  warning: %s\n", warn);
@@ -208,7 +208,7 @@ int run_command(int argc, char **argv)
   if (rank == 0 && !a.quiet) print_header(&m, &a, nranks, nthreads, topoline, warn, bindnote);
 
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.precond,
-                        a.checkpoint_every, a.restart, 10, a.forcing_ew};
+                        a.checkpoint_every, a.restart, 10, a.forcing};
   solver_summary sum;
   st = solver_run(comm, &m, d, &so, &sum);
   char failmsg[4096] = "";
@@ -219,11 +219,12 @@ int run_command(int argc, char **argv)
   model_type_counts(&m, cnt);
   int pcode = so.precond != PRECOND_DEFAULT ? so.precond : model_solver_opts(&m, 0).precond;
   const char *pc = precond_name(pcode);
+  const char *fc = forcing_name(so.forcing != FORCING_DEFAULT ? so.forcing : model_solver_opts(&m, 0).forcing);
   timing_info ti = {nranks, nthreads, bound, a.balance, pc, a.deck,
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
                     m.nstep ? m.steps[0].dt : 0, sum.increments,
-                    cost_all > 0 ? cost_me / cost_all : -1};
+                    cost_all > 0 ? cost_me / cost_all : -1, fc};
   timing_count(CNT_MESSAGES, (double)d->trace->messages);
   timing_count(CNT_BYTES, (double)d->trace->bytes);
   int tr = timing_report(&ti, (rank == 0 && !a.quiet) ? stdout : NULL, a.timing_json);

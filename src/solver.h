@@ -15,7 +15,7 @@ typedef struct {
   int checkpoint_every;     /* --checkpoint-every N (0: none) */
   const char *restart;      /* --restart FILE */
   int max_cutbacks;         /* halvings of one increment before giving up (10) */
-  int forcing_ew;           /* --forcing ew: Eisenstat-Walker GMRES tolerance per Newton iteration */
+  int forcing;              /* --forcing: FORCING_* or FORCING_DEFAULT (deck decides) */
 } solver_opts_run;
 
 typedef struct {

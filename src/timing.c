@@ -422,6 +422,8 @@ static int write_json(const char *path, const timing_info *info, const reduced *
   json_str(f, info ? info->strategy : NULL);
   fputs(",\n  \"precond\": ", f);
   json_str(f, info ? info->precond : NULL);
+  fputs(",\n  \"forcing\": ", f);
+  json_str(f, info ? info->forcing : NULL);
   fputs(",\n  \"deck\": ", f);
   json_str(f, info ? info->deck : NULL);
   fprintf(f, ",\n  \"model\": {\"nodes\": %lld, \"elements\": %lld, \"equations\": %lld",

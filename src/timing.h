@@ -75,6 +75,7 @@ typedef struct {
   double dt; long long steps;
   /* predicted element-cost share of this rank (0..1), for measured-vs-predicted; <0: none */
   double predicted_share;
+  const char *forcing;      /* "ew" or "fixed" (NULL: not given) */
 } timing_info;
 
 /* Total: the driver times every top-level section (Table 2 rows) and PH_TOTAL from start

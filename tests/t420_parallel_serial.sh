@@ -2,7 +2,7 @@
 # t420_parallel_serial: P = 1, 2, 3, 4 ranks (oversubscribed, 1 thread each) on a small airbag
 # (gen airbag --n 8 --alpha -0.1, 10 steps, wrinkling), a coarse Hencky disc (gen hencky --n 4 --pressure 1000,
 # static) and a mixed cable-membrane-payload deck (4x4 M3D4 canopy, 4 lines of 3 T3D2 to a confluence,
-# a MASS payload; pressure, gravity, line drag: tests/t420_mixed.inp), each with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12
+# a MASS payload; pressure, gravity, line drag: tests/t420_mixed.inp), each with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12, FORCING=FIXED
 # in its step, with --precond amg on 1-4 ranks and --precond jacobi, bjacobi and twolevel on 1-3 ranks:
 #   - every node history agrees with the 1-rank run of the same preconditioner to 1e-9 relative
 #     (max |difference| over the whole history / max |u| of the history), same rows in the same order;
@@ -18,7 +18,7 @@ fail=0
 err() { echo "t420_parallel_serial: $*"; fail=1; }
 
 tight() { # deck -> deck with the tight solver line after each *STEP
-  awk '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12" }' "$1"
+  awk '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12, FORCING=FIXED" }' "$1"
 }
 
 

@@ -144,12 +144,18 @@ int main(void)
     if (s->nprint == 1) { EQ(s->prints[0].nset, 2); EQ(s->prints[0].freq, 2); }
     solver_opts o = model_solver_opts(&m, 0);
     REQ(o.newton_tol, 1e-8); EQ(o.max_iter, 15); REQ(o.gmres_tol, 1e-10); EQ(o.precond, PRECOND_AMG);
+    EQ(s->solver.forcing, FORCING_DEFAULT); EQ(o.forcing, FORCING_FIXED);   /* the default */
 
     s = &m.steps[1];
     EQ(s->kind, STEP_STATIC); REQ(s->alpha, 0); REQ(s->dt, 0.1); REQ(s->total, 1);
     EQ(s->ncload, 0); EQ(s->ndload, 0); EQ(s->output_freq, 0); EQ(s->nprint, 0);
     REQ(s->solver.newton_tol, -1); EQ(s->solver.max_iter, -1); REQ(s->solver.gmres_tol, -1);
     EQ(s->solver.restart, -1); EQ(s->solver.max_gmres, -1); EQ(s->solver.precond, PRECOND_JACOBI);
+    EQ(s->solver.forcing, FORCING_EW);
+    {
+      solver_opts o1 = model_solver_opts(&m, 1);   /* the step's line over the model's */
+      EQ(o1.forcing, FORCING_EW); EQ(o1.precond, PRECOND_JACOBI); REQ(o1.newton_tol, 1e-8);
+    }
     EQ(s->nbc, 3);
     if (s->nbc == 3) { BC(&s->bcs[0], 14, 0, 0); BC(&s->bcs[1], 14, 1, 0); BC(&s->bcs[2], 14, 2, 0); }
   }
