@@ -227,8 +227,11 @@ int run_command(int argc, char **argv)
                     cost_all > 0 ? cost_me / cost_all : -1, fc};
   timing_count(CNT_MESSAGES, (double)d->trace->messages);
   timing_count(CNT_BYTES, (double)d->trace->bytes);
-  int tr = timing_report(&ti, (rank == 0 && !a.quiet) ? stdout : NULL, a.timing_json);
-  if (rank == 0 && !a.quiet) {
+  /* a run that failed before its first Newton iteration (a checkpoint that cannot be read)
+   * has nothing to report: no table, no JSON, just the error */
+  const int ran = !(st && sum.increments == 0 && sum.newton == 0);
+  int tr = ran ? timing_report(&ti, (rank == 0 && !a.quiet) ? stdout : NULL, a.timing_json) : 0;
+  if (ran && rank == 0 && !a.quiet) {
     double tot = timing_wall(PH_TOTAL);
     printf("verification: %lld increments, %lld Newton iterations, %lld GMRES iterations, %lld cut-backs, last relative residual %.3e\n",
            sum.increments, sum.newton, sum.gmres, sum.cutbacks, sum.final_residual);

@@ -4,7 +4,8 @@
 # unknown option, unknown command, option without its value, --threads 0, unknown --precond
 # name, unknown --forcing, an unknown PRECONDITIONER= in a deck (FILE:LINE: message), a missing
 # deck file, no deck, an unwritable --out (under /proc, and under a regular file), and an
-# unwritable --timing-json (missing directory, under a regular file): refused before the run.
+# unwritable --timing-json (missing directory, under a regular file): refused before the run;
+# a --restart checkpoint that does not exist: the error, and no timing table or JSON.
 PARASOL=${PARASOL:-build/parasol}
 dir=$(mktemp -d) || exit 1
 trap 'rm -rf "$dir"' EXIT
@@ -46,6 +47,10 @@ expect "--timing-json in a missing directory" "timing-json $dir/nodir/t.json: ca
   run "$dir/a.inp" --out "$dir/o7" --timing-json "$dir/nodir/t.json"
 expect "--timing-json under a file" "timing-json $dir/regular/t.json: cannot be written" "$dir/o8" \
   run "$dir/a.inp" --out "$dir/o8" --timing-json "$dir/regular/t.json"
+expect "--restart from a missing checkpoint" "cannot read checkpoint $dir/none.bin" "$dir/o9" \
+  run "$dir/a.inp" --out "$dir/o9" --restart "$dir/none.bin" --timing-json "$dir/o9.json"
+grep -q "^Total" "$dir/stdout" && err "--restart from a missing checkpoint: a timing table was printed"
+[ -e "$dir/o9.json" ] && err "--restart from a missing checkpoint: a timing JSON was written"
 [ -f "$dir/regular" ] && [ ! -s "$dir/regular" ] || err "--out under a file: the file was changed"
 for o in o1 o2 o3 o4 o5 o6 o7 o8; do [ -e "$dir/$o" ] && err "an output directory $o was created for a failed start"; done
 exit $fail
