@@ -43,7 +43,7 @@ enum { W_MODEL = 1, W_STEP = 2, W_ANY = 3 };
 typedef struct {
   const char *name;
   int where;
-  const char *params[7]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
+  const char *params[8]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
 } keyword_def;
 
 static const keyword_def deck_keywords[] = {
@@ -70,7 +70,7 @@ static const keyword_def deck_keywords[] = {
   [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
-                                     "PRECONDITIONER", "FORCING"}},
+                                     "PRECONDITIONER", "FORCING", "PREDICTOR"}},
   [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
   [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
 };
@@ -976,7 +976,7 @@ static int check_params(deck *d)
   const keyword_def *k = &deck_keywords[d->kw];
   for (int i = 0; i < d->nprm; i++) {
     int ok = 0;
-    for (int j = 0; j < 7 && k->params[j]; j++) {
+    for (int j = 0; j < 8 && k->params[j]; j++) {
       size_t len = strlen(k->params[j]);
       int flag = k->params[j][len - 1] == '!';
       if (strncmp(k->params[j], d->prm[i].name, flag ? len - 1 : len) != 0 || d->prm[i].name[flag ? len - 1 : len]) continue;
@@ -990,7 +990,7 @@ static int check_params(deck *d)
     }
     if (!ok) {
       char list[256] = "";
-      for (int j = 0; j < 7 && k->params[j]; j++) {
+      for (int j = 0; j < 8 && k->params[j]; j++) {
         size_t n = strlen(list);
         snprintf(list + n, sizeof list - n, "%s%.*s", j ? ", " : "", (int)strcspn(k->params[j], "!"), k->params[j]);
       }
@@ -1034,6 +1034,11 @@ static int kw_solver(deck *d, solver_opts *o)
   if (f) {
     o->forcing = forcing_from_name(f);
     if (!o->forcing) return ERR("FORCING=%.40s is unknown; use EW or FIXED", f);
+  }
+  const char *pr = param_get(d, "PREDICTOR");
+  if (pr) {
+    o->predictor = predictor_from_name(pr);
+    if (!o->predictor) return ERR("PREDICTOR=%.40s is unknown; use NEWMARK or TAYLOR", pr);
   }
   return 0;
 }
@@ -1126,7 +1131,8 @@ static int kw_begin(deck *d)
     memset(&m->steps[m->nstep], 0, sizeof m->steps[0]);
     m->steps[m->nstep].kind = -1;
     m->steps[m->nstep].line = d->line;
-    m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT};
+    m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
+                                              PREDICT_DEFAULT};
     m->nstep++;
     d->in_step = 1; d->step_line = d->line;
     break;

@@ -98,11 +98,12 @@ hht_params hht_params_make(real alpha, real dt)
   return p;
 }
 
-void hht_predict(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
-                 const unsigned char *fixed, const real *fixval, real *u1)
+void hht_predict(const hht_params *p, int newmark, lidx n, const real *u0, const real *v0,
+                 const real *a0, const unsigned char *fixed, const real *fixval, real *u1)
 {
+  const real ca = (newmark ? 0.5 - p->beta : 0.5) * p->dt * p->dt;
   for (lidx i = 0; i < n; i++)
-    u1[i] = fixed && fixed[i] ? fixval[i] : u0[i] + p->dt * v0[i] + 0.5 * p->dt * p->dt * a0[i];
+    u1[i] = fixed && fixed[i] ? fixval[i] : u0[i] + p->dt * v0[i] + ca * a0[i];
 }
 
 void hht_kinematics(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
@@ -333,7 +334,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
   ebe_set_time(rc->e, rc->m, t1, ramp);
   nodal_loads(rc, t1, ramp, rc->Pn);
   /* predictor */
-  if (rc->dynamic) hht_predict(&rc->hp, n, rc->u0, rc->v0, rc->a0, rc->fixed, rc->fixval, rc->u1);
+  if (rc->dynamic)
+    hht_predict(&rc->hp, rc->so.predictor == PREDICT_NEWMARK, n, rc->u0, rc->v0, rc->a0, rc->fixed,
+                rc->fixval, rc->u1);
   else
     for (lidx i = 0; i < n; i++) rc->u1[i] = rc->fixed[i] ? rc->fixval[i] : rc->u0[i];
   kinematics(rc);

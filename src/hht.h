@@ -13,9 +13,11 @@ typedef struct {
 
 /* alpha in [-1/3, 0]: beta = (1-alpha)^2/4, gamma = (1-2 alpha)/2. */
 hht_params hht_params_make(real alpha, real dt);
-/* Constant-acceleration predictor u1 = u0 + dt v0 + dt^2/2 a0 (fixed dofs: fixval). */
-void hht_predict(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
-                 const unsigned char *fixed, const real *fixval, real *u1);
+/* First Newton iterate u1 (fixed dofs: fixval). newmark = 1: the Newmark predictor
+ * u1 = u0 + dt v0 + dt^2 (1/2 - beta) a0, whose kinematics give a1 = 0; newmark = 0: the
+ * constant-acceleration Taylor predictor u1 = u0 + dt v0 + dt^2/2 a0 (a1 = a0, the study's). */
+void hht_predict(const hht_params *p, int newmark, lidx n, const real *u0, const real *v0,
+                 const real *a0, const unsigned char *fixed, const real *fixval, real *u1);
 /* a1, v1 from u1 (Newmark relations). */
 void hht_kinematics(const hht_params *p, lidx n, const real *u0, const real *v0, const real *a0,
                     const real *u1, real *v1, real *a1);

@@ -10,7 +10,7 @@
 void model_init(model *m)
 {
   memset(m, 0, sizeof *m);
-  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT};
+  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT};
 }
 
 static void set_free(set *s, int n)
@@ -138,6 +138,22 @@ const char *forcing_name(int forcing)
   }
 }
 
+const char *predictor_name(int predictor)
+{
+  switch (predictor) {
+  case PREDICT_NEWMARK: return "newmark";
+  case PREDICT_TAYLOR: return "taylor";
+  default: return "default";
+  }
+}
+
+int predictor_from_name(const char *name)
+{
+  for (int p = PREDICT_NEWMARK; p <= PREDICT_TAYLOR; p++)
+    if (!strcasecmp(name, predictor_name(p))) return p;
+  return PREDICT_DEFAULT;
+}
+
 int forcing_from_name(const char *name)
 {
   for (int f = FORCING_FIXED; f <= FORCING_EW; f++)
@@ -159,8 +175,11 @@ solver_opts model_solver_opts(const model *m, int s)
    * The forcing stays fixed: Eisenstat-Walker is 2.6x faster on the airbag but stops each
    * increment just inside NEWTON TOL, where the fixed tolerance overshoots by orders of
    * magnitude (the settled catenary's end tensions then differ by 3e-5 instead of < 1e-9);
-   * decks and runs ask for it (FORCING=EW, --forcing ew). */
-  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED};
+   * decks and runs ask for it (FORCING=EW, --forcing ew).
+   * The Newmark predictor (a1 = 0 as the first iterate) needs fewer Newton iterations than the
+   * constant-acceleration Taylor one on every deck measured (the airbag: 1594 against 1839,
+   * 43.2 s against 48.0 s on 2 ranks with EW; docs/EXPERIMENTS.md §7). */
+  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED, PREDICT_NEWMARK};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
@@ -170,6 +189,8 @@ solver_opts model_solver_opts(const model *m, int s)
             : (ms->precond != PRECOND_DEFAULT ? ms->precond : def.precond);
   o.forcing = ss->forcing != FORCING_DEFAULT ? ss->forcing
             : (ms->forcing != FORCING_DEFAULT ? ms->forcing : def.forcing);
+  o.predictor = ss->predictor != PREDICT_DEFAULT ? ss->predictor
+              : (ms->predictor != PREDICT_DEFAULT ? ms->predictor : def.predictor);
   /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
    * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton
    * count, 45 % fewer GMRES iterations). Jacobi legitimately needs ~10^3. */

@@ -69,7 +69,15 @@ enum { FORCING_DEFAULT = 0, FORCING_FIXED, FORCING_EW };
 const char *forcing_name(int forcing);
 int forcing_from_name(const char *name);
 
-/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT) means "not given here". */
+/* First Newton iterate of a dynamic increment: newmark u1 = u0 + dt v0 + dt^2 (1/2 - beta) a0
+ * (a1 = 0), or taylor u1 = u0 + dt v0 + dt^2/2 a0 (a1 = a0, constant acceleration, the
+ * study's). "newmark", "taylor"; PREDICT_* of a name, any case, 0 if unknown. */
+enum { PREDICT_DEFAULT = 0, PREDICT_NEWMARK, PREDICT_TAYLOR };
+const char *predictor_name(int predictor);
+int predictor_from_name(const char *name);
+
+/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT) means
+ * "not given here". */
 typedef struct {
   real newton_tol;
   int max_iter;
@@ -78,6 +86,7 @@ typedef struct {
   int max_gmres;
   int precond;
   int forcing;
+  int predictor;
 } solver_opts;
 
 typedef struct {

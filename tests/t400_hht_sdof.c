@@ -1,7 +1,8 @@
 /* t400_hht_sdof: the driver's HHT-alpha algebra on a linear single-DOF oscillator equals
  * the exact discrete recurrence (solved independently as a 3x3 linear system per step)
- * to 1e-12 for alpha = 0, -0.1, -1/3, and the spectral radius of the amplification
- * matrix at Omega -> infinity equals (1+alpha)/(1-alpha). */
+ * to 1e-12 for alpha = 0, -0.1, -1/3, from either predictor (Newmark and Taylor), and the
+ * spectral radius of the amplification matrix at Omega -> infinity equals (1+alpha)/(1-alpha);
+ * the predictors' first iterates give a1 = 0 (Newmark) and a1 = a0 (Taylor). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -12,11 +13,13 @@
 
 /* One step of the driver's algebra: predictor, Newton on G(u1) = 0 with the exact tangent
  * (linear problem: converges in one correction; a second one must change nothing). */
+static int newmark_pred = 1;
+
 static void driver_step(real alpha, real dt, real m, real c, real k, real *u, real *v, real *a)
 {
   hht_params p = hht_params_make(alpha, dt);
   real u1, v1, a1, F, G, P = 0, Q0 = k * u[0], Dg;
-  hht_predict(&p, 1, u, v, a, NULL, NULL, &u1);
+  hht_predict(&p, newmark_pred, 1, u, v, a, NULL, NULL, &u1);
   hht_nodal_diagonal(&p, 1, &m, &c, &Dg);
   for (int it = 0; it < 2; it++) {
     hht_kinematics(&p, 1, u, v, a, &u1, &v1, &a1);
@@ -75,7 +78,21 @@ static real spectral_radius3(real M[3][3])
 
 int main(void)
 {
+  /* the predictors' first iterates */
+  for (int pr = 0; pr < 2; pr++) {
+    hht_params p = hht_params_make(-0.2, 0.01);
+    real u0 = 0.3, v0 = -1.5, a0 = 40.0, u1, v1, a1;
+    hht_predict(&p, pr, 1, &u0, &v0, &a0, NULL, NULL, &u1);
+    hht_kinematics(&p, 1, &u0, &v0, &a0, &u1, &v1, &a1);
+    real want = pr ? 0.0 : a0;
+    if (fabs(a1 - want) > 1e-9 * fabs(a0)) FAIL("%s predictor: a1 = %.17g, want %g", pr ? "Newmark" : "Taylor", a1, want);
+    unsigned char fx = 1;
+    real fv = 0.25;
+    hht_predict(&p, pr, 1, &u0, &v0, &a0, &fx, &fv, &u1);
+    if (u1 != fv) FAIL("predictor ignores a fixed dof's value");
+  }
   const real alphas[3] = {0.0, -0.1, -1.0 / 3.0};
+  for (newmark_pred = 0; newmark_pred < 2; newmark_pred++)
   for (int ia = 0; ia < 3; ia++) {
     real al = alphas[ia], m = 2.0, c = 0.3, k = 50.0, dt = 0.05;
     real u = 0.01, v = -0.2, a = (-(c * v) - k * u) / m;
@@ -85,7 +102,8 @@ int main(void)
       exact_step(al, dt, m, c, k, &ue, &ve, &ae);
       if (fabs(ue) > umax) umax = fabs(ue);
       if (fabs(u - ue) > 1e-12 * fmax(umax, 1e-30) || fabs(v - ve) > 1e-12 * fmax(fabs(ve), 1e-3) * 10)
-        FAIL("alpha=%g step %d: driver u=%.17g v=%.17g, exact u=%.17g v=%.17g", al, n, u, v, ue, ve);
+        FAIL("alpha=%g (%s predictor) step %d: driver u=%.17g v=%.17g, exact u=%.17g v=%.17g", al,
+             newmark_pred ? "Newmark" : "Taylor", n, u, v, ue, ve);
     }
     /* amplification matrix at Omega = omega dt -> infinity (k/m = 1e16, dt = 1), from the driver */
     real A[3][3];

@@ -144,7 +144,8 @@ int main(void)
     if (s->nprint == 1) { EQ(s->prints[0].nset, 2); EQ(s->prints[0].freq, 2); }
     solver_opts o = model_solver_opts(&m, 0);
     REQ(o.newton_tol, 1e-8); EQ(o.max_iter, 15); REQ(o.gmres_tol, 1e-10); EQ(o.precond, PRECOND_AMG);
-    EQ(s->solver.forcing, FORCING_DEFAULT); EQ(o.forcing, FORCING_FIXED);   /* the default */
+    EQ(s->solver.forcing, FORCING_DEFAULT); EQ(o.forcing, FORCING_FIXED);   /* the defaults */
+    EQ(s->solver.predictor, PREDICT_DEFAULT); EQ(o.predictor, PREDICT_NEWMARK);
 
     s = &m.steps[1];
     EQ(s->kind, STEP_STATIC); REQ(s->alpha, 0); REQ(s->dt, 0.1); REQ(s->total, 1);
@@ -155,6 +156,7 @@ int main(void)
     {
       solver_opts o1 = model_solver_opts(&m, 1);   /* the step's line over the model's */
       EQ(o1.forcing, FORCING_EW); EQ(o1.precond, PRECOND_JACOBI); REQ(o1.newton_tol, 1e-8);
+      EQ(o1.predictor, PREDICT_TAYLOR);
     }
     EQ(s->nbc, 3);
     if (s->nbc == 3) { BC(&s->bcs[0], 14, 0, 0); BC(&s->bcs[1], 14, 1, 0); BC(&s->bcs[2], 14, 2, 0); }

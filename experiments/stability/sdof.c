@@ -29,7 +29,7 @@ static const double PI = 3.14159265358979323846;
 static void lib_step(const hht_params *p, double *u, double *v, double *a)
 {
   double u0 = *u, v0 = *v, a0 = *a, u1, v1, a1, G, F, P = 0, M = 1, C = 0, Q0 = u0;
-  hht_predict(p, 1, &u0, &v0, &a0, NULL, NULL, &u1);
+  hht_predict(p, 1, 1, &u0, &v0, &a0, NULL, NULL, &u1);
   for (int it = 0; it < 3; it++) {   /* linear: the first correction is exact; 3 for safety */
     hht_kinematics(p, 1, &u0, &v0, &a0, &u1, &v1, &a1);
     F = (1 + p->alpha) * u1;
