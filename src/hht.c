@@ -87,6 +87,20 @@ typedef struct {
 
 /* ---------- HHT algebra (hht.h) ---------- */
 
+real hht_ew_forcing(int k, real rn, real rn_prev, real eta_prev, real floor, real rn_conv)
+{
+  real e = 0.1;
+  if (k > 0) {
+    real r = rn / rn_prev;
+    e = 0.9 * r * r;
+    real sg = 0.9 * eta_prev * eta_prev;
+    if (sg > 0.1) e = fmax(e, sg);
+  }
+  real eta = fmin(0.1, fmax(e, floor));
+  if (rn <= rn_conv) eta = fmax(eta, 0.5);
+  return eta;
+}
+
 hht_params hht_params_make(real alpha, real dt)
 {
   hht_params p;
@@ -437,18 +451,10 @@ static int newton(run_ctx *rc, real t1, real ramp)
       }
     }
     for (lidx i = 0; i < n; i++) { rc->gwork[i] = -rc->G[i]; rc->du[i] = 0.0; }
-    /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (choice 2, gamma 0.9,
-     * with the safeguard of their paper; never tighter than the fixed tolerance) */
+    /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (hht.h) */
     real eta = rc->so.gmres_tol;
     if (rc->so.forcing == FORCING_EW) {
-      real e = 0.1;
-      if (k > 0) {
-        real r = rn / rc->res_prev;
-        e = 0.9 * r * r;
-        real sg = 0.9 * rc->eta_prev * rc->eta_prev;
-        if (sg > 0.1) e = fmax(e, sg);
-      }
-      eta = fmin(0.1, fmax(e, rc->so.gmres_tol));
+      eta = hht_ew_forcing(k, rn, rc->res_prev, rc->eta_prev, rc->so.gmres_tol, tol * ref);
       rc->eta_prev = eta;
     }
     rc->res_prev = rn;

@@ -2,7 +2,9 @@
  * the exact discrete recurrence (solved independently as a 3x3 linear system per step)
  * to 1e-12 for alpha = 0, -0.1, -1/3, from either predictor (Newmark and Taylor), and the
  * spectral radius of the amplification matrix at Omega -> infinity equals (1+alpha)/(1-alpha);
- * the predictors' first iterates give a1 = 0 (Newmark) and a1 = a0 (Taylor). */
+ * the predictors' first iterates give a1 = 0 (Newmark) and a1 = a0 (Taylor); the
+ * Eisenstat-Walker forcing term: 0.1 first, 0.9 (r/r_prev)^2 after, its safeguard, cap and
+ * floor, and at least 0.5 once the residual meets Newton's tolerance. */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -76,8 +78,30 @@ static real spectral_radius3(real M[3][3])
   return r;
 }
 
+static void check_forcing(void)
+{
+  const real fl = 1e-6;
+  struct { int k; real rn, rp, ep, conv, want; } c[] = {
+    {0, 1.0, 0.0, 0.0, 1e-9, 0.1},            /* first iteration */
+    {1, 0.1, 1.0, 0.1, 1e-9, 0.009},          /* 0.9 (0.1)^2, safeguard 0.009 < 0.1 unused */
+    {1, 1e-4, 1.0, 0.1, 1e-12, 1e-6},         /* 0.9 (1e-4)^2 = 9e-9: below the floor */
+    {1, 0.5, 1.0, 0.1, 1e-9, 0.1},            /* slow progress: 0.225, capped at 0.1 */
+    {1, 1e-6, 1.0, 1e-4, 1e-9, 1e-6},         /* 9e-13: the floor GMRES TOL */
+    {0, 1e-7, 0.0, 0.0, 1e-6, 0.5},           /* residual already within Newton's tolerance */
+    {2, 1e-8, 1e-6, 0.01, 1e-6, 0.5},
+  };
+  for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+    real e = hht_ew_forcing(c[i].k, c[i].rn, c[i].rp, c[i].ep, fl, c[i].conv);
+    if (fabs(e - c[i].want) > 1e-12 * c[i].want) FAIL("forcing case %zu: %.17g, want %.17g", i, e, c[i].want);
+  }
+  /* the safeguard: eta_prev 0.5 gives 0.225 > 0.1, so even a fast residual drop keeps 0.225,
+   * then the cap 0.1 */
+  if (hht_ew_forcing(1, 1e-3, 1.0, 0.5, fl, 1e-9) != 0.1) FAIL("safeguard/cap");
+}
+
 int main(void)
 {
+  check_forcing();
   /* the predictors' first iterates */
   for (int pr = 0; pr < 2; pr++) {
     hht_params p = hht_params_make(-0.2, 0.01);
