@@ -9,36 +9,39 @@
 
 #define COARSE_SEED 20261214   /* fixed: the same part gives the same aggregates every run */
 
+/* Every ordered pair (a, q) of distinct owned nodes that share an element, element by
+ * element: counted into deg (adj NULL), or written at adj[xadj[a] + deg[a]++]. */
+static void owned_pairs(const decomp *d, idx_t *deg, const idx_t *xadj, idx_t *adj)
+{
+  const lidx nown = d->nown;
+  for (int bk = 0; bk < d->nblock; bk++) {
+    const elem_block *b = &d->blocks[bk];
+    for (lidx i = 0; i < b->nelem; i++) {
+      const lidx *cn = b->conn + (size_t)i * b->nnode;
+      for (int x = 0; x < b->nnode; x++)
+        for (int y = 0; y < b->nnode; y++) {
+          const lidx la = cn[x], lq = cn[y];
+          if (la >= nown || lq >= nown || la == lq) continue;
+          if (adj) adj[xadj[la] + deg[la]] = (idx_t)lq;
+          deg[la]++;
+        }
+    }
+  }
+}
+
 /* Graph of the owned nodes of d (two nodes are adjacent when an element joins them), CSR
  * without self loops or repeats. */
 static void owned_node_graph(const decomp *d, idx_t **xadj_out, idx_t **adj_out)
 {
   const lidx nown = d->nown;
   idx_t *deg = ps_calloc((size_t)nown + 1, sizeof *deg);
-  for (int bk = 0; bk < d->nblock; bk++) {
-    const elem_block *b = &d->blocks[bk];
-    for (lidx i = 0; i < b->nelem; i++) {
-      const lidx *cn = b->conn + (size_t)i * b->nnode;
-      for (int a = 0; a < b->nnode; a++)
-        for (int q = 0; q < b->nnode; q++)
-          if (cn[a] < nown && cn[q] < nown && cn[a] != cn[q]) deg[cn[a]]++;
-    }
-  }
+  owned_pairs(d, deg, NULL, NULL);
   idx_t *xadj = ps_malloc((size_t)(nown + 1) * sizeof *xadj);
   xadj[0] = 0;
   for (lidx l = 0; l < nown; l++) xadj[l + 1] = xadj[l] + deg[l];
   idx_t *adj = ps_malloc((size_t)xadj[nown] * sizeof *adj + 1);
   memset(deg, 0, (size_t)nown * sizeof *deg);
-  for (int bk = 0; bk < d->nblock; bk++) {
-    const elem_block *b = &d->blocks[bk];
-    for (lidx i = 0; i < b->nelem; i++) {
-      const lidx *cn = b->conn + (size_t)i * b->nnode;
-      for (int a = 0; a < b->nnode; a++)
-        for (int q = 0; q < b->nnode; q++)
-          if (cn[a] < nown && cn[q] < nown && cn[a] != cn[q])
-            adj[xadj[cn[a]] + deg[cn[a]]++] = (idx_t)cn[q];
-    }
-  }
+  owned_pairs(d, deg, xadj, adj);
   /* sort each row (insertion: rows are short) and drop repeats, compacting in place */
   idx_t w = 0;
   for (lidx l = 0; l < nown; l++) {

@@ -235,6 +235,26 @@ static inline gmres_result patch_solve(patch *p, void (*pc)(void *, const real *
   return r;
 }
 
+static inline real patch_max_abs(MPI_Comm comm, const real *x, lidx n);
+
+/* Solve K_eff x = b with two preconditioners (rtol, GMRES(30), max_it); both must converge
+ * and agree to 1e-6 of max|x|. Their results in r1, r2. */
+static inline void patch_same_solution(patch *p, void (*pc1)(void *, const real *, real *), void *c1,
+                                       const char *n1, void (*pc2)(void *, const real *, real *), void *c2,
+                                       const char *n2, const real *b, real rtol, int max_it,
+                                       gmres_result *r1, gmres_result *r2)
+{
+  real *x1 = calloc((size_t)p->n + 1, sizeof(real)), *x2 = calloc((size_t)p->n + 1, sizeof(real));
+  *r1 = patch_solve(p, pc1, c1, b, x1, rtol, 30, max_it);
+  *r2 = patch_solve(p, pc2, c2, b, x2, rtol, 30, max_it);
+  if (r1->reason != GMRES_CONVERGED || r2->reason != GMRES_CONVERGED)
+    FAIL("GMRES did not converge (%s %d, %s %d)", n1, r1->reason, n2, r2->reason);
+  for (lidx i = 0; i < p->n; i++) x1[i] -= x2[i];
+  real dx = patch_max_abs(p->comm, x1, p->n), xs = patch_max_abs(p->comm, x2, p->n);
+  if (!(dx <= 1e-6 * xs)) FAIL("%s and %s solutions differ by %.3e (|x| %.3e)", n1, n2, dx, xs);
+  free(x1); free(x2);
+}
+
 static inline real patch_max_abs(MPI_Comm comm, const real *x, lidx n)
 {
   real m = 0;

@@ -105,21 +105,16 @@ int main(int argc, char **argv)
   ebe_set_capture(p.e, 0);
 
   /* both precondition GMRES to the same solution */
-  real *b = calloc((size_t)p.n + 1, sizeof(real)), *x1 = calloc((size_t)p.n + 1, sizeof(real)),
-       *x2 = calloc((size_t)p.n + 1, sizeof(real));
+  real *b = calloc((size_t)p.n + 1, sizeof(real));
   for (lidx l = 0; l < p.d->nown; l++)
     for (int c = 0; c < 3; c++)
       b[3 * l + c] = p.fixed[3 * l + c] ? 0.0 : cos(0.21 * (real)p.d->gnode[l] + c);
-  gmres_result rj = patch_solve(&p, pc_apply, &pj, b, x1, 1e-9, 30, 5000);
-  gmres_result rb = patch_solve(&p, pc_apply, &bj, b, x2, 1e-9, 30, 5000);
-  if (rj.reason != GMRES_CONVERGED || rb.reason != GMRES_CONVERGED) FAIL("GMRES did not converge");
-  for (lidx i = 0; i < p.n; i++) x1[i] -= x2[i];
-  real dx = patch_max_abs(p.comm, x1, p.n), xs = patch_max_abs(p.comm, x2, p.n);
-  if (!(dx <= 1e-6 * xs)) FAIL("jacobi and bjacobi solutions differ by %.3e (|x| %.3e)", dx, xs);
+  gmres_result rj, rb;
+  patch_same_solution(&p, pc_apply, &pj, "jacobi", pc_apply, &bj, "bjacobi", b, 1e-9, 5000, &rj, &rb);
   if (rb.iterations > rj.iterations) FAIL("bjacobi %d iterations > jacobi %d", rb.iterations, rj.iterations);
   if (p.rank == 0) printf("t362: %d ranks, GMRES iterations jacobi %d, bjacobi %d, |M^-1 B - I| %.1e\n",
                           p.nranks, rj.iterations, rb.iterations, worst);
-  free(x); free(y); free(blk); free(b); free(x1); free(x2);
+  free(x); free(y); free(blk); free(b);
   ebe_precond_free(&bj); ebe_precond_free(&pj);
   patch_destroy(&p);
   MPI_Finalize();

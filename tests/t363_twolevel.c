@@ -117,25 +117,20 @@ int main(int argc, char **argv)
   if (coarse_create(p.d, 32, 6, &c)) FAIL("coarse_create: %s", ps_errmsg());
   coarse_setup(c, p.u, p.Dg, p.fixed);
   if (!c->ok) FAIL("A_c singular on the large patch");
-  real *b = calloc((size_t)p.n + 1, sizeof(real)), *x1 = calloc((size_t)p.n + 1, sizeof(real)),
-       *x2 = calloc((size_t)p.n + 1, sizeof(real));
+  real *b = calloc((size_t)p.n + 1, sizeof(real));
   for (lidx l = 0; l < p.d->nown; l++) {
     const real *X = p.d->X + 3 * l;
     for (int q = 0; q < 3; q++)   /* smooth load: the error block Jacobi is slow on */
       b[3 * l + q] = p.fixed[3 * l + q] ? 0.0 : sin(M_PI * X[0] / big.side + q) * cos(0.5 * M_PI * X[1] / big.side);
   }
   two_ctx tc = {&bj, c};
-  gmres_result r1 = patch_solve(&p, pc_bj, &tc, b, x1, 1e-9, 30, 20000);
-  gmres_result r2 = patch_solve(&p, pc_two, &tc, b, x2, 1e-9, 30, 20000);
-  if (r1.reason != GMRES_CONVERGED || r2.reason != GMRES_CONVERGED) FAIL("GMRES did not converge");
-  for (lidx i = 0; i < p.n; i++) x1[i] -= x2[i];
-  real dx = patch_max_abs(p.comm, x1, p.n), xs = patch_max_abs(p.comm, x2, p.n);
-  if (!(dx <= 1e-6 * xs)) FAIL("bjacobi and twolevel solutions differ by %.3e (|x| %.3e)", dx, xs);
+  gmres_result r1, r2;
+  patch_same_solution(&p, pc_bj, &tc, "bjacobi", pc_two, &tc, "twolevel", b, 1e-9, 20000, &r1, &r2);
   if (!(r2.iterations < r1.iterations)) FAIL("twolevel %d iterations, bjacobi %d", r2.iterations, r1.iterations);
   if (p.rank == 0)
     printf("t363: %d ranks, Galerkin %.1e, coarse dofs %d; GMRES iterations bjacobi %d, twolevel %d\n",
            p.nranks, gal, c->nc, r1.iterations, r2.iterations);
-  free(b); free(x1); free(x2);
+  free(b);
   ebe_precond_free(&bj);
   coarse_destroy(&c);
   patch_destroy(&p);
