@@ -65,7 +65,8 @@ typedef struct {
   int inject_rank; long long inject_inc;  /* PARASOL_INJECT_INVERTED=rank:increment (tests) */
   long long inc_global;        /* increments completed in the run */
   int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
-  int amg_last_its;            /* GMRES iterations of the last solve, -1 before the first */
+  int last_its;                /* GMRES iterations of the last solve (max_it if capped), -1 before the first:
+                                * the amg and twolevel reuse rules read it */
   real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
   real disp_floor;             /* smallest displacement scale of the correction test (below) */
   /* current increment's coefficients */
@@ -295,7 +296,7 @@ static void step_setup(run_ctx *rc, int s)
   if (rc->o->precond != PRECOND_DEFAULT && rc->o->precond != rc->so.precond) {
     rc->so.precond = rc->o->precond;
     if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
-      rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi: 2000 */
+      rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi, twolevel: 2000 */
   }
   /* the element pass stores what the preconditioner needs while K_e is in cache */
   rc->cs_stale = 1;   /* the fixed dofs may have changed: a new basis */
@@ -430,7 +431,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
     timing_start(PH_GMRES);
     int fresh = 0;   /* AMG: the hierarchy was built for this matrix */
     if (use_amg) {
-      if (amg_should_rebuild(rc->amg, rc->amg_last_its)) {
+      if (amg_should_rebuild(rc->amg, rc->last_its)) {
         if (amg_setup(rc->amg) != PS_OK) { timing_stop(PH_GMRES); return INC_LINEAR; }
         fresh = 1;
       }
@@ -441,7 +442,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
        * rebuilt when a solve needs more than twice (+5) the iterations of the first solve
        * after its set-up, or stopped at the cap (docs/SOLVER.md) */
       if (two && (rc->cs_stale || rc->cs_every || rc->cs_ref_its < 0 ||
-                  rc->amg_last_its > 2 * rc->cs_ref_its + 5)) {
+                  rc->last_its > 2 * rc->cs_ref_its + 5)) {
         timing_start(PH_GMRES_COARSE_SETUP);
         coarse_setup(rc->cs, rc->u1, rc->Dg, rc->fixed);
         timing_stop(PH_GMRES_COARSE_SETUP);
@@ -488,8 +489,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
       gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
     }
     timing_stop(PH_GMRES);
-    rc->amg_last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
-    if (rc->cs && rc->cs_ref_its < 0) rc->cs_ref_its = rc->amg_last_its;
+    rc->last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
+    if (rc->cs && rc->cs_ref_its < 0) rc->cs_ref_its = rc->last_its;
     if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
     rc->gmres_its_inc += gr.iterations;
     timing_count(CNT_GMRES, gr.iterations);
@@ -619,7 +620,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   memset(sum, 0, sizeof *sum);
   sum->failed_step = -1;
   ebe_create(d, &rc->e);
-  rc->amg_last_its = -1;
+  rc->last_its = -1;
   rc->trace_newton = getenv("PARASOL_TRACE_NEWTON") != NULL;
   {
     /* 1e-3 of the reference configuration's bounding-box diagonal per node, as a norm over
@@ -845,7 +846,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         if (rc->amg) {
           amg_destroy(&rc->amg);
           if (!err) err = amg_create(comm, d, &rc->amg);
-          rc->amg_last_its = -1;
+          rc->last_its = -1;
         }
       }
       if (o->progress && rc->rank == 0) progress_line(rc, s, inc, t, T, wall0);
