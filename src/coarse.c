@@ -276,7 +276,7 @@ int coarse_setup(coarse *c, const real *u, const real *Dg, const unsigned char *
   int ncl = c->ncl, c0 = 0, nc = 0;
   MPI_Exscan(&ncl, &c0, 1, MPI_INT, MPI_SUM, c->t->comm);
   if (c->t->rank == 0) c0 = 0;
-  MPI_Allreduce(&ncl, &nc, 1, MPI_INT, MPI_SUM, c->t->comm);
+  nc = comm_allreduce_int_sum(c->t, ncl);
   c->c0 = c0;
   c->nc = nc;
   for (int a = 0, col = c0; a < c->nagg; col += kept[a], a++)

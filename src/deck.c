@@ -40,10 +40,11 @@ enum {
 /* where a keyword may appear */
 enum { W_MODEL = 1, W_STEP = 2, W_ANY = 3 };
 
+#define KW_MAX_PARAMS 8   /* *SOLVER has the most */
 typedef struct {
   const char *name;
   int where;
-  const char *params[8]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
+  const char *params[KW_MAX_PARAMS]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
 } keyword_def;
 
 static const keyword_def deck_keywords[] = {
@@ -976,7 +977,7 @@ static int check_params(deck *d)
   const keyword_def *k = &deck_keywords[d->kw];
   for (int i = 0; i < d->nprm; i++) {
     int ok = 0;
-    for (int j = 0; j < 8 && k->params[j]; j++) {
+    for (int j = 0; j < KW_MAX_PARAMS && k->params[j]; j++) {
       size_t len = strlen(k->params[j]);
       int flag = k->params[j][len - 1] == '!';
       if (strncmp(k->params[j], d->prm[i].name, flag ? len - 1 : len) != 0 || d->prm[i].name[flag ? len - 1 : len]) continue;
@@ -990,7 +991,7 @@ static int check_params(deck *d)
     }
     if (!ok) {
       char list[256] = "";
-      for (int j = 0; j < 8 && k->params[j]; j++) {
+      for (int j = 0; j < KW_MAX_PARAMS && k->params[j]; j++) {
         size_t n = strlen(list);
         snprintf(list + n, sizeof list - n, "%s%.*s", j ? ", " : "", (int)strcspn(k->params[j], "!"), k->params[j]);
       }

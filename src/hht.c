@@ -671,7 +671,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->u1 = vec(nl); rc->v1 = vec(nl); rc->a1 = vec(nl);
   rc->F = vec(nl); rc->xl = vec(nl); rc->yl = vec(nl);
   rc->G = vec(n); rc->du = vec(n); rc->Q0 = vec(n); rc->Pn = vec(n); rc->Dg = vec(n);
-  rc->gwork = vec(n); rc->fixval = vec(n); rc->pw = vec(n);
+  rc->gwork = vec(n); rc->fixval = vec(n);
+  if (need_two) rc->pw = vec(n);   /* only the two-level cycle uses it */
   rc->fixed = ps_calloc((size_t)n + 1, 1);
   rc->M = vec(nl); rc->C = vec(nl);
 

@@ -118,55 +118,30 @@ real model_amplitude(const model *m, int amp, real t)
   return a->a[a->n - 1];
 }
 
-const char *precond_name(int precond)
+/* Names of the *SOLVER choices, indexed by their enums (index 0: not given). */
+static const char *const precond_names[] = {"default", "jacobi", "amg", "bjacobi", "twolevel"};
+static const char *const forcing_names[] = {"default", "fixed", "ew"};
+static const char *const predictor_names[] = {"default", "newmark", "taylor"};
+#define NNAMES(t) ((int)(sizeof t / sizeof t[0]))
+_Static_assert(NNAMES(precond_names) == PRECOND_TWOLEVEL + 1, "a name for every PRECOND_*");
+_Static_assert(NNAMES(forcing_names) == FORCING_EW + 1, "a name for every FORCING_*");
+_Static_assert(NNAMES(predictor_names) == PREDICT_TAYLOR + 1, "a name for every PREDICT_*");
+
+static const char *name_of(const char *const *names, int n, int v) { return v > 0 && v < n ? names[v] : names[0]; }
+/* enum of a name, any case; 0 (the "default" slot is not a name one can give) if unknown */
+static int enum_of(const char *const *names, int n, const char *name)
 {
-  switch (precond) {
-  case PRECOND_JACOBI: return "jacobi";
-  case PRECOND_AMG: return "amg";
-  case PRECOND_BJACOBI: return "bjacobi";
-  case PRECOND_TWOLEVEL: return "twolevel";
-  default: return "default";
-  }
+  for (int v = 1; v < n; v++)
+    if (!strcasecmp(name, names[v])) return v;
+  return 0;
 }
 
-const char *forcing_name(int forcing)
-{
-  switch (forcing) {
-  case FORCING_FIXED: return "fixed";
-  case FORCING_EW: return "ew";
-  default: return "default";
-  }
-}
-
-const char *predictor_name(int predictor)
-{
-  switch (predictor) {
-  case PREDICT_NEWMARK: return "newmark";
-  case PREDICT_TAYLOR: return "taylor";
-  default: return "default";
-  }
-}
-
-int predictor_from_name(const char *name)
-{
-  for (int p = PREDICT_NEWMARK; p <= PREDICT_TAYLOR; p++)
-    if (!strcasecmp(name, predictor_name(p))) return p;
-  return PREDICT_DEFAULT;
-}
-
-int forcing_from_name(const char *name)
-{
-  for (int f = FORCING_FIXED; f <= FORCING_EW; f++)
-    if (!strcasecmp(name, forcing_name(f))) return f;
-  return FORCING_DEFAULT;
-}
-
-int precond_from_name(const char *name)
-{
-  for (int pc = PRECOND_JACOBI; pc <= PRECOND_TWOLEVEL; pc++)
-    if (!strcasecmp(name, precond_name(pc))) return pc;
-  return PRECOND_DEFAULT;
-}
+const char *precond_name(int v) { return name_of(precond_names, NNAMES(precond_names), v); }
+int precond_from_name(const char *name) { return enum_of(precond_names, NNAMES(precond_names), name); }
+const char *forcing_name(int v) { return name_of(forcing_names, NNAMES(forcing_names), v); }
+int forcing_from_name(const char *name) { return enum_of(forcing_names, NNAMES(forcing_names), name); }
+const char *predictor_name(int v) { return name_of(predictor_names, NNAMES(predictor_names), v); }
+int predictor_from_name(const char *name) { return enum_of(predictor_names, NNAMES(predictor_names), name); }
 
 solver_opts model_solver_opts(const model *m, int s)
 {
@@ -185,12 +160,10 @@ solver_opts model_solver_opts(const model *m, int s)
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
   PICK(newton_tol, -1); PICK(max_iter, -1); PICK(gmres_tol, -1); PICK(restart, -1); PICK(max_gmres, -1);
 #undef PICK
-  o.precond = ss->precond != PRECOND_DEFAULT ? ss->precond
-            : (ms->precond != PRECOND_DEFAULT ? ms->precond : def.precond);
-  o.forcing = ss->forcing != FORCING_DEFAULT ? ss->forcing
-            : (ms->forcing != FORCING_DEFAULT ? ms->forcing : def.forcing);
-  o.predictor = ss->predictor != PREDICT_DEFAULT ? ss->predictor
-              : (ms->predictor != PREDICT_DEFAULT ? ms->predictor : def.predictor);
+  /* the enum choices: 0 (PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT) is "not given" */
+#define PICK_ENUM(f) o.f = ss->f ? ss->f : (ms->f ? ms->f : def.f)
+  PICK_ENUM(precond); PICK_ENUM(forcing); PICK_ENUM(predictor);
+#undef PICK_ENUM
   /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
    * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton
    * count, 45 % fewer GMRES iterations). Jacobi legitimately needs ~10^3. */

@@ -115,14 +115,12 @@ static int read_and_share(MPI_Comm comm, const char *path, model *m)
   return PS_OK;
 }
 
-static void print_header(const model *m, const run_args *a, int nranks, int nthreads, const char *topoline,
+static void print_header(const model *m, const run_args *a, int pc, int fo, int nranks, int nthreads, const char *topoline,
                          const char *warn, const char *bindnote)
 {
   gidx cnt[ELEM_NTYPES];
   model_type_counts(m, cnt);
   printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
-  int pc = a->precond != PRECOND_DEFAULT ? a->precond : model_solver_opts(m, 0).precond;
-  int fo = a->forcing != FORCING_DEFAULT ? a->forcing : model_solver_opts(m, 0).forcing;
   printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s   forcing: %s\n", nranks, nthreads,
          a->balance, precond_name(pc), fo == FORCING_EW ? "Eisenstat-Walker" : "fixed GMRES TOL");
   printf("  %s\n", topoline);
@@ -205,7 +203,11 @@ int run_command(int argc, char **argv)
   timing_stop(PH_COMM_SETUP);
   free(part); free(owner);
   if (st) { model_destroy(&m); return st; }
-  if (rank == 0 && !a.quiet) print_header(&m, &a, nranks, nthreads, topoline, warn, bindnote);
+  /* the first step's preconditioner and forcing, for the header and the timing report */
+  const solver_opts so0 = model_solver_opts(&m, 0);
+  const int pcode = a.precond != PRECOND_DEFAULT ? a.precond : so0.precond;
+  const int fcode = a.forcing != FORCING_DEFAULT ? a.forcing : so0.forcing;
+  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, nranks, nthreads, topoline, warn, bindnote);
 
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.precond,
                         a.checkpoint_every, a.restart, 10, a.forcing};
@@ -217,9 +219,7 @@ int run_command(int argc, char **argv)
 
   gidx cnt[ELEM_NTYPES];
   model_type_counts(&m, cnt);
-  int pcode = so.precond != PRECOND_DEFAULT ? so.precond : model_solver_opts(&m, 0).precond;
-  const char *pc = precond_name(pcode);
-  const char *fc = forcing_name(so.forcing != FORCING_DEFAULT ? so.forcing : model_solver_opts(&m, 0).forcing);
+  const char *pc = precond_name(pcode), *fc = forcing_name(fcode);
   timing_info ti = {nranks, nthreads, bound, a.balance, pc, a.deck,
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
