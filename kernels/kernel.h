@@ -121,7 +121,8 @@ void kernel_shape_at(int type, real xi, real eta, real *N, real *dNxi, real *dNe
  *   Ev[3] = (E11, E22, 2 E12) Green-Lagrange strain (engineering shear), local frame
  *   out S[3] = (S11, S22, S12) 2nd P-K stress (per unit thickness), Dt[9] = dS/dEv row-major
  *   (NULL: skip). Returns WRINKLE_TAUT | WRINKLE_WRINKLED | WRINKLE_SLACK (always TAUT when
- *   wrinkle == 0). Slack stress and stiffness are WRINKLE_SLACK_ETA times the elastic ones. */
+ *   wrinkle == 0). Slack: no stress, and WRINKLE_SLACK_ETA times the elastic stiffness as Dt
+ *   (a regularization of Newton's tangent, not dS/dEv). */
 #define WRINKLE_SLACK_ETA 1e-6
 int wrinkle_stress_point(const real Ev[3], real Emod, real nu, real sigma0, int wrinkle,
                          real S[3], real *Dt);

@@ -5,7 +5,7 @@
  * D (e0, e0, 0) = sigma0 (1, 1, 0); the state is decided on A = E + e0 I with principal values
  * l1 >= l2 and directions n1 = (c, s), n2 = (-s, c):
  *   taut      minor principal stress  E/(1-nu^2) (l2 + nu l1) > 0:  S = D A,  Dt = D
- *   slack     major principal strain  l1 <= 0:                      S = eta D A, Dt = eta D
+ *   slack     major principal strain  l1 <= 0:                      S = 0, Dt = eta D
  *   wrinkled  otherwise: uniaxial tension S = sig n1 (x) n1, sig = E l1,
  *             Dt = E a (x) a + (sig / R) b (x) b,  R = (l1 - l2)/2,
  *             a = (c^2, s^2, cs), b = (-cs, cs, (c^2 - s^2)/2)
@@ -46,10 +46,13 @@ int wrinkle_stress_point(const real Ev[3], real Emod, real nu, real sigma0, int 
     return taut_point(Ev, c, cs, cg, sigma0, S, Dt);
   }
   if (l1 <= 0) { /* slack */
+    /* no stress (DESIGN: slack carries none); the tangent keeps eta of the elastic one so
+     * that Newton sees a tiny regular stiffness, not a singular one. It is not the derivative
+     * of S (0): with S = eta D A, as before, the stress jumped by eta D A at the
+     * wrinkled/slack border, ~1e-6 of the elastic stress, as much as NEWTON TOL, and the
+     * settled airbag's Newton cycled between the two sides (docs/THEORY.md) */
     const real eta = WRINKLE_SLACK_ETA;
-    S[0] = eta * (c * a11 + cs * a22);
-    S[1] = eta * (cs * a11 + c * a22);
-    S[2] = eta * cg * Ev[2];
+    S[0] = 0; S[1] = 0; S[2] = 0;
     if (Dt) {
       Dt[0] = eta * c;  Dt[1] = eta * cs; Dt[2] = 0;
       Dt[3] = eta * cs; Dt[4] = eta * c;  Dt[5] = 0;

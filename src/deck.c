@@ -40,7 +40,7 @@ enum {
 /* where a keyword may appear */
 enum { W_MODEL = 1, W_STEP = 2, W_ANY = 3 };
 
-#define KW_MAX_PARAMS 8   /* *SOLVER has the most */
+#define KW_MAX_PARAMS 10  /* *SOLVER has the most (9) */
 typedef struct {
   const char *name;
   int where;
@@ -71,7 +71,7 @@ static const keyword_def deck_keywords[] = {
   [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
-                                     "PRECONDITIONER", "FORCING", "PREDICTOR"}},
+                                     "PRECONDITIONER", "FORCING", "PREDICTOR", "PRODUCT"}},
   [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
   [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
 };
@@ -1041,6 +1041,11 @@ static int kw_solver(deck *d, solver_opts *o)
     o->predictor = predictor_from_name(pr);
     if (!o->predictor) return ERR("PREDICTOR=%.40s is unknown; use NEWMARK or TAYLOR", pr);
   }
+  const char *pd = param_get(d, "PRODUCT");
+  if (pd) {
+    o->product = product_from_name(pd);
+    if (!o->product) return ERR("PRODUCT=%.40s is unknown; use EBE or ASSEMBLED", pd);
+  }
   return 0;
 }
 
@@ -1133,7 +1138,7 @@ static int kw_begin(deck *d)
     m->steps[m->nstep].kind = -1;
     m->steps[m->nstep].line = d->line;
     m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
-                                              PREDICT_DEFAULT};
+                                              PREDICT_DEFAULT, PRODUCT_DEFAULT};
     m->nstep++;
     d->in_step = 1; d->step_line = d->line;
     break;

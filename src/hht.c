@@ -19,6 +19,7 @@
 #include "amg.h"
 #include "precond.h"
 #include "coarse.h"
+#include "lbsr.h"
 #include "checkpoint.h"
 #include "error.h"
 #include "gmres.h"
@@ -58,6 +59,7 @@ typedef struct {
   solver_opts so;
   amg *amg;                    /* assembled K_eff + BoomerAMG (precond amg), NULL otherwise */
   coarse *cs;                  /* coarse space (precond twolevel), NULL otherwise */
+  lbsr *lb;                    /* the element matrices summed per rank (product assembled), NULL if no step uses it */
   int cs_stale;                /* the coarse space must be rebuilt before the next solve */
   int cs_ref_its;              /* GMRES iterations of the first solve after its last set-up (-1: none yet) */
   int cs_every, cs_mult;       /* PARASOL_COARSE_REBUILD=every; PARASOL_COARSE_CYCLE=mult */
@@ -176,7 +178,8 @@ static void op_apply(void *ctx, const real *x, real *y)
   comm_localize(rc->t, rc->xl, 3);
   timing_stop(PH_GMRES_HALO);
   timing_start(PH_GMRES_MATVEC);
-  ebe_apply(rc->e, rc->xl, rc->yl);
+  if (rc->so.product == PRODUCT_ASSEMBLED) lbsr_apply(rc->lb, rc->xl, rc->yl);
+  else ebe_apply(rc->e, rc->xl, rc->yl);
   timing_stop(PH_GMRES_MATVEC);
   timing_start(PH_GMRES_HALO);
   comm_globalize(rc->t, rc->yl, 3);
@@ -298,6 +301,8 @@ static void step_setup(run_ctx *rc, int s)
     if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
       rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi, twolevel: 2000 */
   }
+  if (rc->o->product != PRODUCT_DEFAULT) rc->so.product = rc->o->product;
+  rc->so.product = product_resolve(rc->so.product, rc->so.precond);
   /* the element pass stores what the preconditioner needs while K_e is in cache */
   rc->cs_stale = 1;   /* the fixed dofs may have changed: a new basis */
   ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_TWOLEVEL ? EBE_CAPTURE_BLOCKS
@@ -422,6 +427,13 @@ static int newton(run_ctx *rc, real t1, real ramp)
     if (rc->dynamic) hht_nodal_diagonal(&rc->hp, n, rc->M, rc->C, rc->Dg);
     else memset(rc->Dg, 0, (size_t)n * sizeof(real));
     const int use_amg = rc->so.precond == PRECOND_AMG;
+    if (rc->so.product == PRODUCT_ASSEMBLED) {
+      timing_start(PH_MATRICES);
+      timing_start(PH_MAT_ASSEMBLE);
+      lbsr_assemble(rc->lb, rc->d);
+      timing_stop(PH_MAT_ASSEMBLE);
+      timing_stop(PH_MATRICES);
+    }
     if (use_amg) {
       timing_start(PH_MATRICES);
       int ae = amg_assemble(rc->amg, rc->Dg, rc->fixed);
@@ -489,6 +501,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
       gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
     }
     timing_stop(PH_GMRES);
+    if (rc->trace_newton && rc->rank == 0)
+      fprintf(stderr, "    gmres: eta %.3e  %d iterations  %s  |r|/|b| %.3e\n", eta, gr.iterations,
+              gmres_reason_name(gr.reason), gr.rnorm / fmax(gr.rnorm0, 1e-300));
     rc->last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
     if (rc->cs && rc->cs_ref_its < 0) rc->cs_ref_its = rc->last_its;
     if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
@@ -637,12 +652,18 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->inject_rank = -1;
   const char *inj = getenv("PARASOL_INJECT_INVERTED");
   if (inj && sscanf(inj, "%d:%lld", &rc->inject_rank, &rc->inject_inc) != 2) rc->inject_rank = -1;
-  int need_amg = 0, need_two = 0;
+  int need_amg = 0, need_two = 0, need_lb = 0;
   for (int s = 0; s < m->nstep; s++) {
     solver_opts so = model_solver_opts(m, s);
     int pc = o->precond != PRECOND_DEFAULT ? o->precond : so.precond;
     need_amg |= pc == PRECOND_AMG;
     need_two |= pc == PRECOND_TWOLEVEL;
+    need_lb |= product_resolve(o->product != PRODUCT_DEFAULT ? o->product : so.product, pc) == PRODUCT_ASSEMBLED;
+  }
+  if (need_lb) {
+    timing_start(PH_COMM_SETUP);
+    lbsr_create(d, &rc->lb);
+    timing_stop(PH_COMM_SETUP);
   }
   if (need_two) {
     /* PARASOL_COARSE_NODES (nodes per aggregate, default 64), PARASOL_COARSE_MODES (3 or 6),
@@ -870,6 +891,7 @@ done:
   free(rc->gmres_work);
   amg_destroy(&rc->amg);
   coarse_destroy(&rc->cs);
+  lbsr_destroy(&rc->lb);
   free(rc->pw);
 
   ebe_destroy(&rc->e);

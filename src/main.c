@@ -19,7 +19,7 @@ static const char *usage =
   "usage:\n"
   "  parasol run DECK [--out DIR] [--balance STRATEGY] [--threads N] [--bind] [--timing-json F]\n"
   "                   [--precond jacobi|bjacobi|twolevel|amg] [--checkpoint-every N] [--restart FILE]\n"
-  "                   [--weights FILE] [--forcing ew|fixed] [--quiet]\n"
+  "                   [--weights FILE] [--forcing ew|fixed] [--product ebe|assembled] [--quiet]\n"
   "  parasol gen airbag|airbag-classic|g12|hencky|catenary [--key value ...] > deck.inp\n"
   "  parasol partition DECK --parts LIST --strategy NAME|all [--csv] [--weights FILE]\n"
   "  parasol calibrate [--out weights.txt] [--seconds S]\n"

@@ -76,7 +76,17 @@ enum { PREDICT_DEFAULT = 0, PREDICT_NEWMARK, PREDICT_TAYLOR };
 const char *predictor_name(int predictor);
 int predictor_from_name(const char *name);
 
-/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT) means
+/* GMRES's operator product: ebe, the study's element-by-element K_e x_e; assembled, the
+ * rank's element matrices summed once per Newton iteration into a local block-sparse
+ * matrix (lbsr.h; same product to round-off, ~2x faster). Not given: ebe with jacobi (the
+ * study's method unchanged), assembled otherwise (product_resolve). "ebe", "assembled";
+ * PRODUCT_* of a name, any case, 0 if unknown. */
+enum { PRODUCT_DEFAULT = 0, PRODUCT_EBE, PRODUCT_ASSEMBLED };
+const char *product_name(int product);
+int product_from_name(const char *name);
+int product_resolve(int product, int precond);
+
+/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT) means
  * "not given here". */
 typedef struct {
   real newton_tol;
@@ -87,6 +97,7 @@ typedef struct {
   int precond;
   int forcing;
   int predictor;
+  int product;
 } solver_opts;
 
 typedef struct {

@@ -21,7 +21,7 @@
 
 typedef struct {
   const char *deck, *out, *balance, *timing_json, *restart, *weights;
-  int threads, bind, quiet, checkpoint_every, precond, forcing, progress;
+  int threads, bind, quiet, checkpoint_every, precond, forcing, product, progress;
 } run_args;
 
 static int rank_of(void) { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
@@ -88,6 +88,11 @@ static int parse_run(int argc, char **argv, run_args *a)
       a->forcing = forcing_from_name(v);
       if (!a->forcing) return ps_error(PS_EINPUT, "unknown --forcing '%s' (fixed or ew)", v);
     }
+    else if (!strcmp(o, "--product")) {
+      NEEDV();
+      a->product = product_from_name(v);
+      if (!a->product) return ps_error(PS_EINPUT, "unknown --product '%s' (ebe or assembled)", v);
+    }
     else if (!strcmp(o, "--precond")) {
       NEEDV();
       a->precond = precond_from_name(v);
@@ -115,14 +120,15 @@ static int read_and_share(MPI_Comm comm, const char *path, model *m)
   return PS_OK;
 }
 
-static void print_header(const model *m, const run_args *a, int pc, int fo, int nranks, int nthreads, const char *topoline,
-                         const char *warn, const char *bindnote)
+static void print_header(const model *m, const run_args *a, int pc, int fo, int pr, int nranks, int nthreads,
+                         const char *topoline, const char *warn, const char *bindnote)
 {
   gidx cnt[ELEM_NTYPES];
   model_type_counts(m, cnt);
   printf("parasol %s — %s\n", PARASOL_VERSION, a->deck);
-  printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s   forcing: %s\n", nranks, nthreads,
-         a->balance, precond_name(pc), fo == FORCING_EW ? "Eisenstat-Walker" : "fixed GMRES TOL");
+  printf("  ranks x threads: %d x %d   balance: %s   preconditioner: %s   forcing: %s   product: %s\n", nranks,
+         nthreads, a->balance, precond_name(pc), fo == FORCING_EW ? "Eisenstat-Walker" : "fixed GMRES TOL",
+         pr == PRODUCT_EBE ? "element by element" : "assembled (local blocks)");
   printf("  %s\n", topoline);
   if (bindnote[0]) printf("  %s\n", bindnote);
   if (warn && warn[0]) printf("  warning: %s\n", warn);
@@ -203,14 +209,15 @@ int run_command(int argc, char **argv)
   timing_stop(PH_COMM_SETUP);
   free(part); free(owner);
   if (st) { model_destroy(&m); return st; }
-  /* the first step's preconditioner and forcing, for the header and the timing report */
+  /* the first step's preconditioner, forcing and product, for the header and the timing report */
   const solver_opts so0 = model_solver_opts(&m, 0);
   const int pcode = a.precond != PRECOND_DEFAULT ? a.precond : so0.precond;
   const int fcode = a.forcing != FORCING_DEFAULT ? a.forcing : so0.forcing;
-  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, nranks, nthreads, topoline, warn, bindnote);
+  const int rcode = product_resolve(a.product != PRODUCT_DEFAULT ? a.product : so0.product, pcode);
+  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, rcode, nranks, nthreads, topoline, warn, bindnote);
 
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.precond,
-                        a.checkpoint_every, a.restart, 10, a.forcing};
+                        a.checkpoint_every, a.restart, 10, a.forcing, a.product};
   solver_summary sum;
   st = solver_run(comm, &m, d, &so, &sum);
   char failmsg[4096] = "";
@@ -224,7 +231,7 @@ int run_command(int argc, char **argv)
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
                     m.nstep ? m.steps[0].dt : 0, sum.increments,
-                    cost_all > 0 ? cost_me / cost_all : -1, fc};
+                    cost_all > 0 ? cost_me / cost_all : -1, fc, product_name(rcode)};
   timing_count(CNT_MESSAGES, (double)d->trace->messages);
   timing_count(CNT_BYTES, (double)d->trace->bytes);
   /* a run that failed before its first Newton iteration (a checkpoint that cannot be read)

@@ -16,6 +16,7 @@ typedef struct {
   const char *restart;      /* --restart FILE */
   int max_cutbacks;         /* halvings of one increment before giving up (10) */
   int forcing;              /* --forcing: FORCING_* or FORCING_DEFAULT (deck decides) */
+  int product;              /* --product: PRODUCT_* or PRODUCT_DEFAULT (deck, then product_resolve) */
 } solver_opts_run;
 
 typedef struct {

@@ -73,8 +73,8 @@ static const char *const names[PH_COUNT] = {
   [PH_MAT_PAYLOAD] = "payload and mass terms",
   [PH_MAT_LOADS] = "loads (pressure, drag, gravity)",
   [PH_MAT_GATHER] = "node gather and globalize",
-  [PH_MAT_ASSEMBLE] = "CSR assembly for AMG",
-  [PH_GMRES_MATVEC] = "element-by-element products",
+  [PH_MAT_ASSEMBLE] = "assembly (local blocks, AMG CSR)",
+  [PH_GMRES_MATVEC] = "operator products (K_eff x)",
   [PH_GMRES_HALO] = "halo exchange",
   [PH_GMRES_REDUCE] = "Allreduce of dots and norms",
   [PH_GMRES_PRECOND] = "preconditioner apply",
@@ -424,6 +424,8 @@ static int write_json(const char *path, const timing_info *info, const reduced *
   json_str(f, info ? info->precond : NULL);
   fputs(",\n  \"forcing\": ", f);
   json_str(f, info ? info->forcing : NULL);
+  fputs(",\n  \"product\": ", f);
+  json_str(f, info ? info->product : NULL);
   fputs(",\n  \"deck\": ", f);
   json_str(f, info ? info->deck : NULL);
   fprintf(f, ",\n  \"model\": {\"nodes\": %lld, \"elements\": %lld, \"equations\": %lld",

@@ -29,8 +29,8 @@ typedef enum {
   PH_MAT_PAYLOAD,      /* under MATRICES: payload / mass terms */
   PH_MAT_LOADS,        /* under MATRICES: pressure, drag, gravity */
   PH_MAT_GATHER,       /* under MATRICES: node gather + globalize of F_eff */
-  PH_MAT_ASSEMBLE,     /* under MATRICES: CSR assembly for AMG */
-  PH_GMRES_MATVEC,     /* under GMRES: element-by-element products */
+  PH_MAT_ASSEMBLE,     /* under MATRICES: local block matrix (product assembled) and AMG CSR assembly */
+  PH_GMRES_MATVEC,     /* under GMRES: K_eff x, element by element or assembled */
   PH_GMRES_HALO,       /* under GMRES: localize/globalize */
   PH_GMRES_REDUCE,     /* under GMRES: Allreduce of dots and norms */
   PH_GMRES_PRECOND,    /* under GMRES: preconditioner apply */
@@ -76,6 +76,7 @@ typedef struct {
   /* predicted element-cost share of this rank (0..1), for measured-vs-predicted; <0: none */
   double predicted_share;
   const char *forcing;      /* "ew" or "fixed" (NULL: not given) */
+  const char *product;      /* "ebe" or "assembled" (NULL: not given) */
 } timing_info;
 
 /* Total: the driver times every top-level section (Table 2 rows) and PH_TOTAL from start

@@ -1,6 +1,8 @@
 /* t001_membrane_tangent: membrane K = central finite difference of r (rel. error < 1e-6) for
  * M3D3/M3D4/M3D9 on curved, distorted, rotated elements, taut (with and without prestress and
- * wrinkling), wrinkled (uniaxial, pure shear), slack; each case checks the intended state. */
+ * wrinkling), wrinkled (uniaxial, pure shear); each case checks the intended state. Slack: no
+ * force at all, and K = WRINKLE_SLACK_ETA times the material stiffness of the unwrinkled law
+ * at the same state (the regularized tangent; the geometric part is 0 with no stress). */
 #include "kernel_test.h"
 
 static const membrane_sec sec0 = {1000.0, 0.3, 0.01, 1.0, 0};
@@ -24,6 +26,23 @@ static real fd_check(int type, const real *X, const real *u, const membrane_sec 
     up[q] = u[q] + h; membrane_force_elem(type, X, up, s, sigma0, rp, NULL, NULL);
     up[q] = u[q] - h; membrane_force_elem(type, X, up, s, sigma0, rm, NULL, NULL);
     for (int p = 0; p < nd; p++) Kfd[p * nd + q] = (rp[p] - rm[p]) / (2 * h);
+  }
+  if (want == WRINKLE_SLACK) {
+    /* the unwrinkled law's tangent at the same state is K_mat + K_geo; the slack tangent is
+     * eta K_mat (no stress, no geometric part): within the ~10 % K_geo makes at
+     * these strains of eta K_plain, and nowhere near it */
+    membrane_sec plain = *s;
+    plain.wrinkle = 0;
+    real Kp[729], rr[27];
+    membrane_force_elem(type, X, u, &plain, sigma0, rr, Kp, NULL);
+    for (int k = 0; k < nd * nd; k++) Kfd[k] = WRINKLE_SLACK_ETA * Kp[k];
+    real rn = norm(nd, r), e = diffnorm(nd * nd, K, Kfd) / norm(nd * nd, Kfd);
+    EXPECT(rn == 0, "%s %s: slack force %.3e, want 0", kernel_name(type), what, rn);
+    EXPECT(e < 0.25, "%s %s: |K - eta K_plain|/|eta K_plain| = %.3e", kernel_name(type), what, e);
+    real asym = 0;
+    for (int p = 0; p < nd; p++) for (int q = 0; q < nd; q++) asym += fabs(K[p * nd + q] - K[q * nd + p]);
+    EXPECT(asym <= 1e-12 * norm(nd * nd, K) * nd, "%s %s: K not symmetric", kernel_name(type), what);
+    return e;
   }
   const real err = diffnorm(nd * nd, K, Kfd) / norm(nd * nd, K);
   EXPECT(err < 1e-6, "%s %s: |K - Kfd|/|K| = %.3e", kernel_name(type), what, err);

@@ -1,8 +1,10 @@
 /* t004_wrinkle: tension-field answers. Pure shear of a square: uniaxial tension E*E1 along 45
  * degrees (S11 = S22 = S12 = sigma/2), zero minor stress; stretch diag(1+e, 1-e): uniaxial
- * S11 = E*E11; biaxial compression: (almost) zero stress, state slack; biaxial tension: taut;
- * continuity at the taut/wrinkled and wrinkled/slack borders; no NaN for equal principal
- * strains; the point law tangent Dt = finite difference of S. */
+ * S11 = E*E11; biaxial compression: zero stress, state slack; biaxial tension: taut;
+ * continuity at the taut/wrinkled and wrinkled/slack borders (to the strain step); no NaN for
+ * equal principal strains; the point law tangent Dt = finite difference of S in the taut and
+ * wrinkled states, and in the slack state S = 0 with Dt = WRINKLE_SLACK_ETA D (the tangent's
+ * regularization). */
 #include "kernel_test.h"
 
 int main(void)
@@ -50,7 +52,7 @@ int main(void)
     membrane_stress_elem(type, X, u, &s, 0, Eg, Sg, pr, ws);
     for (int g = 0; g < ng; g++) {
       EXPECT(ws[g] == WRINKLE_SLACK, "%s compression: state %d", kernel_name(type), ws[g]);
-      EXPECT(fabs(Sg[3 * g]) + fabs(Sg[3 * g + 1]) + fabs(Sg[3 * g + 2]) < 1e-5 * Em * 0.03, "%s compression: stress not ~0", kernel_name(type));
+      EXPECT(Sg[3 * g] == 0 && Sg[3 * g + 1] == 0 && Sg[3 * g + 2] == 0, "%s compression: stress not 0", kernel_name(type));
     }
     /* biaxial tension: taut, full SVK */
     const real Ft[9] = {1.02, 0, 0, 0, 1.01, 0, 0, 0, 1};
@@ -70,7 +72,7 @@ int main(void)
     const real Ec[3] = {d, -0.01, 0}, Ed[3] = {-d, -0.01, 0};
     sa = wrinkle_stress_point(Ec, Em, nu, 0, 1, Sa, NULL); sb = wrinkle_stress_point(Ed, Em, nu, 0, 1, Sb, NULL);
     EXPECT(sa == WRINKLE_WRINKLED && sb == WRINKLE_SLACK, "slack border states %d %d", sa, sb);
-    EXPECT(fabs(Sa[0]) + fabs(Sb[0]) + fabs(Sa[1]) + fabs(Sb[1]) < 1e-6 * Em * 0.01 * 2, "wrinkled/slack border discontinuous");
+    EXPECT(fabs(Sa[0] - Sb[0]) + fabs(Sa[1] - Sb[1]) + fabs(Sa[2] - Sb[2]) < 10 * Em * d, "wrinkled/slack border discontinuous");
   }
   const real deg[5][3] = {{0, 0, 0}, {0.01, 0.01, 0}, {-0.01, -0.01, 0}, {1e-300, 1e-300, 0}, {-0.01, 0.0, 0}};
   for (int k = 0; k < 5; k++)
@@ -96,6 +98,13 @@ int main(void)
     }
     if (!same) continue; /* too close to a border for a central difference */
     seen[st]++;
+    if (st == WRINKLE_SLACK) {
+      const real c = Em / (1 - nu * nu), eta = WRINKLE_SLACK_ETA;
+      const real want[9] = {eta * c, eta * c * nu, 0, eta * c * nu, eta * c, 0, 0, 0, eta * c * 0.5 * (1 - nu)};
+      EXPECT(S[0] == 0 && S[1] == 0 && S[2] == 0 && diffnorm(9, D, want) < 1e-12 * norm(9, want),
+             "slack: S = %g %g %g, Dt off eta D by %.3e", S[0], S[1], S[2], diffnorm(9, D, want));
+      continue;
+    }
     EXPECT(diffnorm(9, D, Fd) < 1e-6 * (norm(9, D) + 1e-3 * Em), "state %d: point tangent off by %.3e", st, diffnorm(9, D, Fd) / norm(9, D));
   }
   EXPECT(seen[0] > 10 && seen[1] > 10 && seen[2] > 10, "random strains missed a state: %d %d %d", seen[0], seen[1], seen[2]);

@@ -85,7 +85,7 @@ int main(int argc, char **argv)
   timing_thread_cpu(2, thr);
   timing_stop(PH_TOTAL);
 
-  timing_info info = { size, 2, 1, "metis", "jacobi", "deck \"q\".inp", 10, 8, 24, { 0, 8, 0, 0, 0 }, 1e-4, 4, 1.0 / size, "ew" };
+  timing_info info = { size, 2, 1, "metis", "jacobi", "deck \"q\".inp", 10, 8, 24, { 0, 8, 0, 0, 0 }, 1e-4, 4, 1.0 / size, "ew", "assembled" };
   char path[256];
   snprintf(path, sizeof path, "/tmp/parasol_t342_%d_%ld.json", size, (long)getpid());
   char table[16384] = "";
@@ -104,7 +104,8 @@ int main(int argc, char **argv)
     remove(path);
     const char *end = value(js);
     if (!end || *ws(end)) FAIL("not valid JSON:\n%s", js);
-    const char *keys[] = { "\"ranks\"", "\"threads\"", "\"strategy\"", "\"precond\"", "\"deck\"", "\"model\"",
+    const char *keys[] = { "\"ranks\"", "\"threads\"", "\"strategy\"", "\"precond\"", "\"forcing\": \"ew\"",
+                           "\"product\": \"assembled\"", "\"deck\"", "\"model\"",
                            "\"nodes\"", "\"elements\"", "\"equations\"", "\"M3D3\"", "\"M3D4\"", "\"dt\"", "\"steps\"",
                            "\"phases\"", "\"counts\"", "\"newton_iterations\"", "\"gmres_iterations\"",
                            "\"messages\"", "\"bytes\"", "\"cutbacks\"", "\"amg_setups\"" };

@@ -28,7 +28,7 @@ int main(void)
   if (!s) FAIL("report lacks the rows-vs-Total line:\n%s", buf);
   double pc = atof(s + strlen("Table 2 rows sum to "));
   if (fabs(pc - 100) > 3) FAIL("report says rows are %.1f%% of Total", pc);
-  if (!strstr(buf, "element-by-element products")) FAIL("nested phase missing from the table:\n%s", buf);
+  if (!strstr(buf, "operator products (K_eff x)")) FAIL("nested phase missing from the table:\n%s", buf);
   if (strstr(buf, "cable kernels")) FAIL("a nested phase that never ran is printed:\n%s", buf);
   return 0;
 }

@@ -1,7 +1,7 @@
 /* t410_catenary: the hanging chain of `parasol gen catenary` (supports 10 m apart, 12 m, EA = 1e5 N,
  * 10 N/m, 20 T3D2), settled by damping through the whole run path: the horizontal tension
  * H = N dx/l with the SVK force N = EA Eg l/L, Eg = (l^2 - L^2)/(2 L^2), taken from the last printed
- * state on the first and on the last element, agrees between the two ends (1e-9), equals the exact
+ * state on the first and on the last element, agrees between the two ends (1e-8), equals the exact
  * discrete SVK answer 46.8188343 N within 1e-6 relative, and Irvine's elastic catenary 46.852985 N
  * within 0.1 %. */
 #include "run_util.h"
@@ -61,7 +61,12 @@ int main(int argc, char **argv)
     H[k] = N * fabs(x[3 * b] - x[3 * a]) / l;
   }
   const double svk = 46.8188343, irvine = 46.852985;
-  if (fabs(H[0] - H[1]) > 1e-9 * H[0]) FAIL("H first element %.12g != last element %.12g", H[0], H[1]);
+  /* 1e-8: the settled chain still moves by Newton's noise, |u1 - u0| ~ 2e-12 m per increment,
+   * and HHT's alpha-blend of the internal forces then leaves a horizontal imbalance of about
+   * |alpha| EA/l |u1 - u0| ~ 0.1 x 1.7e5 N/m x 3e-12 m = 5e-8 N = 1e-9 H, which the round-off
+   * of the operator product moves (1.1e-10 element by element, 1.2e-9 assembled); EW's
+   * looser increments give 3e-5 */
+  if (fabs(H[0] - H[1]) > 1e-8 * H[0]) FAIL("H first element %.12g != last element %.12g", H[0], H[1]);
   for (int k = 0; k < 2; k++) {
     if (fabs(H[k] - svk) > 1e-6 * svk) FAIL("H = %.12g (end %d), want SVK discrete %.9g within 1e-6", H[k], k, svk);
     if (fabs(H[k] - irvine) > 1e-3 * irvine) FAIL("H = %.12g, more than 0.1%% from Irvine's %.9g", H[k], irvine);

@@ -3,11 +3,14 @@
 # (gen airbag --n 8 --alpha -0.1, 10 steps, wrinkling), a coarse Hencky disc (gen hencky --n 4 --pressure 1000,
 # static) and a mixed cable-membrane-payload deck (4x4 M3D4 canopy, 4 lines of 3 T3D2 to a confluence,
 # a MASS payload; pressure, gravity, line drag: tests/t420_mixed.inp), each with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12, FORCING=FIXED
-# in its step, with --precond amg on 1-4 ranks and --precond jacobi, bjacobi and twolevel on 1-3 ranks:
+# in its step, with --precond amg on 1-4 ranks and --precond jacobi, bjacobi and twolevel on 1-3 ranks
+# (jacobi with the element-by-element product, the others with the assembled one: the defaults),
+# and jacobi with --product assembled on 1-3 ranks:
 #   - every node history agrees with the 1-rank run of the same preconditioner to 1e-9 relative
 #     (max |difference| over the whole history / max |u| of the history), same rows in the same order;
 #   - the Newton iteration count ("newton_iterations" of --timing-json) equals the 1-rank count;
-#   - amg, bjacobi and twolevel agree with jacobi to 1e-9 relative on 1, 2 and 3 ranks
+#   - amg, bjacobi, twolevel and jacobi with the assembled product agree with jacobi to 1e-9
+#     relative on 1, 2 and 3 ranks
 #     (twolevel's aggregates differ with the rank count: the partition splits them).
 # (The Hencky load is raised to p a/(E t) = 1e-2 so that a 1e-10 residual is above round-off.)
 PARASOL=${PARASOL:-build/parasol}
@@ -33,12 +36,13 @@ for d in a h m; do tight "$dir/$d.inp" > "$dir/$d-tight.inp"; done
 newton() { sed -n 's/.*"newton_iterations": *\([0-9]*\).*/\1/p' "$1"; }
 
 for d in a h m; do
-  for pc in jacobi amg bjacobi twolevel; do
+  for pc in jacobi amg bjacobi twolevel jacobi-asm; do
     nps="1 2 3"; [ $pc = amg ] && nps="1 2 3 4"   # issue 9 asks jacobi = amg on 1-3 ranks
+    args="--precond $pc"; [ $pc = jacobi-asm ] && args="--precond jacobi --product assembled"
     for np in $nps; do
       o="$dir/$d-$pc-$np"
       timeout 60 mpirun --oversubscribe -np $np "$PARASOL" run "$dir/$d-tight.inp" --out "$o" --quiet \
-        --threads 1 --precond $pc --timing-json "$o.json" > "$o.log" 2>&1
+        --threads 1 $args --timing-json "$o.json" > "$o.log" 2>&1
       rc=$?
       if [ $rc -ne 0 ]; then
         err "$d $pc np=$np: run failed (exit $rc; 124 = hung past 60 s)"; sed 's/^/    /' "$o.log" | tail -5; continue
@@ -56,7 +60,7 @@ for d in a h m; do
     for h in "$dir/$d-jacobi-$np"/history-*.csv; do
       [ -f "$h" ] || { err "$d np=$np: no jacobi history"; continue; }
       b=$(basename "$h")
-      for pc in amg bjacobi twolevel; do
+      for pc in amg bjacobi twolevel jacobi-asm; do
         r=$(cmp_hist "$h" "$dir/$d-$pc-$np/$b" 1e-9) || err "$d np=$np $b: $pc differs from jacobi: $r"
       done
     done

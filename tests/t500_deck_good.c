@@ -146,6 +146,9 @@ int main(void)
     REQ(o.newton_tol, 1e-8); EQ(o.max_iter, 15); REQ(o.gmres_tol, 1e-10); EQ(o.precond, PRECOND_AMG);
     EQ(s->solver.forcing, FORCING_DEFAULT); EQ(o.forcing, FORCING_FIXED);   /* the defaults */
     EQ(s->solver.predictor, PREDICT_DEFAULT); EQ(o.predictor, PREDICT_NEWMARK);
+    EQ(o.product, PRODUCT_DEFAULT); EQ(product_resolve(o.product, o.precond), PRODUCT_ASSEMBLED);
+    EQ(product_resolve(PRODUCT_DEFAULT, PRECOND_JACOBI), PRODUCT_EBE);   /* the study's method */
+    EQ(product_resolve(PRODUCT_EBE, PRECOND_BJACOBI), PRODUCT_EBE);
 
     s = &m.steps[1];
     EQ(s->kind, STEP_STATIC); REQ(s->alpha, 0); REQ(s->dt, 0.1); REQ(s->total, 1);
@@ -157,6 +160,7 @@ int main(void)
       solver_opts o1 = model_solver_opts(&m, 1);   /* the step's line over the model's */
       EQ(o1.forcing, FORCING_EW); EQ(o1.precond, PRECOND_JACOBI); REQ(o1.newton_tol, 1e-8);
       EQ(o1.predictor, PREDICT_TAYLOR);
+      EQ(o1.product, PRODUCT_ASSEMBLED); EQ(product_resolve(o1.product, o1.precond), PRODUCT_ASSEMBLED);
     }
     EQ(s->nbc, 3);
     if (s->nbc == 3) { BC(&s->bcs[0], 14, 0, 0); BC(&s->bcs[1], 14, 1, 0); BC(&s->bcs[2], 14, 2, 0); }

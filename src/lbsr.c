@@ -1,0 +1,145 @@
+/* lbsr.c: the local block-sparse matrix of a rank's element matrices (see lbsr.h). */
+#include "lbsr.h"
+#include "ebe.h"
+#include "error.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Below this many rows a loop runs on the calling thread (a fork-join costs more). */
+#define LBSR_OMP_MIN 256
+
+/* The element, its block and corner behind slot k (blocks are in slot order). */
+typedef struct { const elem_block *b; lidx i; int a; } slot_ref;
+
+static slot_ref slot_of(const decomp *d, lidx k)
+{
+  int bi = 0;
+  while (bi + 1 < d->nblock && d->blocks[bi + 1].slot0 <= k) bi++;
+  const elem_block *b = &d->blocks[bi];
+  lidx off = k - b->slot0;
+  return (slot_ref){b, off / b->nnode, (int)(off % b->nnode)};
+}
+
+static int cmp_lidx(const void *p, const void *q)
+{
+  lidx a = *(const lidx *)p, b = *(const lidx *)q;
+  return (a > b) - (a < b);
+}
+
+int lbsr_create(const decomp *d, lbsr **out)
+{
+  lbsr *A = ps_calloc(1, sizeof *A);
+  const lidx nrow = d->nloc;
+  A->nrow = nrow;
+  A->ptr = ps_calloc((size_t)nrow + 1, sizeof *A->ptr);
+  A->spos = ps_calloc((size_t)d->nslot + 1, sizeof *A->spos);
+  /* corner blocks per slot (payload slots: none), then the pattern row by row */
+  for (lidx k = 0; k < d->nslot; k++) {
+    slot_ref s = slot_of(d, k);
+    A->spos[k + 1] = A->spos[k] + (s.b->type == ELEM_MASS ? 0 : s.b->nnode);
+  }
+  A->pos = ps_malloc(((size_t)A->spos[d->nslot] + 1) * sizeof *A->pos);
+  lidx *where = ps_malloc(((size_t)nrow + 1) * sizeof *where);   /* column -> block of the row */
+  for (lidx n = 0; n < nrow; n++) where[n] = -1;
+  lidx cap = 16 * nrow + 16, nb = 0;
+  A->col = ps_malloc((size_t)cap * sizeof *A->col);
+  for (lidx n = 0; n < nrow; n++) {
+    const lidx first = nb;
+    for (lidx q = d->slot_ptr[n]; q < d->slot_ptr[n + 1]; q++) {
+      slot_ref s = slot_of(d, d->slot[q]);
+      if (s.b->type == ELEM_MASS) continue;
+      const lidx *cn = s.b->conn + (size_t)s.i * s.b->nnode;
+      for (int c = 0; c < s.b->nnode; c++) {
+        if (where[cn[c]] >= 0) continue;
+        if (nb == cap) { cap *= 2; A->col = ps_realloc(A->col, (size_t)cap * sizeof *A->col); }
+        where[cn[c]] = nb;
+        A->col[nb++] = cn[c];
+      }
+    }
+    qsort(A->col + first, (size_t)(nb - first), sizeof *A->col, cmp_lidx);
+    for (lidx j = first; j < nb; j++) where[A->col[j]] = j;
+    for (lidx q = d->slot_ptr[n]; q < d->slot_ptr[n + 1]; q++) {
+      const lidx k = d->slot[q];
+      slot_ref s = slot_of(d, k);
+      if (s.b->type == ELEM_MASS) continue;
+      const lidx *cn = s.b->conn + (size_t)s.i * s.b->nnode;
+      for (int c = 0; c < s.b->nnode; c++) A->pos[A->spos[k] + c] = where[cn[c]];
+    }
+    for (lidx j = first; j < nb; j++) where[A->col[j]] = -1;
+    A->ptr[n + 1] = nb;
+  }
+  free(where);
+  A->nblk = nb;
+  A->val = ps_calloc((size_t)9 * nb + 1, sizeof *A->val);
+  *out = A;
+  return PS_OK;
+}
+
+void lbsr_destroy(lbsr **Ap)
+{
+  lbsr *A = *Ap;
+  if (!A) return;
+  free(A->ptr); free(A->col); free(A->val); free(A->spos); free(A->pos);
+  free(A);
+  *Ap = NULL;
+}
+
+/* Row block a of K_e (panel layout, nnode a compile-time constant through the switch
+ * below) added into the row's blocks pos[0..nnode). */
+static inline __attribute__((always_inline)) void add_row(const int nnode, const real *Ke, int a,
+                                                         const lidx *pos, real *val)
+{
+  const int nd = 3 * nnode;
+  for (int c = 0; c < nnode; c++) {
+    real *B = val + 9 * (size_t)pos[c];
+    for (int r = 0; r < 3; r++)
+      for (int q = 0; q < 3; q++) B[3 * r + q] += Ke[ebe_kidx(nd, 3 * a + r, 3 * c + q)];
+  }
+}
+
+void lbsr_assemble(lbsr *A, const decomp *d)
+{
+  /* slots of one block are contiguous and ascending per node, so the block of a slot is
+   * found by a forward scan from the row's previous slot */
+#pragma omp parallel for schedule(static) if (A->nrow >= LBSR_OMP_MIN)
+  for (lidx n = 0; n < A->nrow; n++) {
+    memset(A->val + 9 * (size_t)A->ptr[n], 0, (size_t)(9 * (A->ptr[n + 1] - A->ptr[n])) * sizeof(real));
+    int bi = 0;
+    for (lidx q = d->slot_ptr[n]; q < d->slot_ptr[n + 1]; q++) {
+      const lidx k = d->slot[q];
+      while (bi + 1 < d->nblock && d->blocks[bi + 1].slot0 <= k) bi++;
+      const elem_block *b = &d->blocks[bi];
+      if (b->type == ELEM_MASS) continue;
+      const lidx off = k - b->slot0, i = off / b->nnode;
+      const int a = (int)(off % b->nnode);
+      const real *Ke = b->K + (size_t)i * b->ndof * b->ndof;
+      const lidx *pos = A->pos + A->spos[k];
+      switch (b->nnode) {
+        case 2: add_row(2, Ke, a, pos, A->val); break;
+        case 3: add_row(3, Ke, a, pos, A->val); break;
+        case 4: add_row(4, Ke, a, pos, A->val); break;
+        case 9: add_row(9, Ke, a, pos, A->val); break;
+        default: add_row(b->nnode, Ke, a, pos, A->val); break;
+      }
+    }
+  }
+}
+
+void lbsr_apply(const lbsr *A, const real *x, real *y)
+{
+  const lidx *ptr = A->ptr, *col = A->col;
+  const real *val = A->val;
+#pragma omp parallel for schedule(static) if (A->nrow >= LBSR_OMP_MIN)
+  for (lidx n = 0; n < A->nrow; n++) {
+    real s0 = 0, s1 = 0, s2 = 0;
+    for (lidx j = ptr[n]; j < ptr[n + 1]; j++) {
+      const real *B = val + 9 * (size_t)j, *xc = x + 3 * (size_t)col[j];
+      const real x0 = xc[0], x1 = xc[1], x2 = xc[2];
+      s0 += B[0] * x0 + B[1] * x1 + B[2] * x2;
+      s1 += B[3] * x0 + B[4] * x1 + B[5] * x2;
+      s2 += B[6] * x0 + B[7] * x1 + B[8] * x2;
+    }
+    y[3 * (size_t)n] = s0; y[3 * (size_t)n + 1] = s1; y[3 * (size_t)n + 2] = s2;
+  }
+}

@@ -1,0 +1,39 @@
+/* lbsr.h: the rank's element matrices summed into one local block-sparse matrix.
+ *
+ * Rows and columns are the rank's local nodes (element mode: owned, then ghosts); block
+ * (n, m) is the 3x3 sum of K_e's (node n, node m) blocks over the rank's elements that hold
+ * both. y = A x is then exactly what ebe_apply computes — ghost rows are the same partial
+ * sums, so comm_globalize finishes either product — with the element contributions summed
+ * once per assembly instead of once per product: for the M3D4 airbag 81 stored values per
+ * node against 144 per element, read once per GMRES iteration (docs/SOLVER.md, "products").
+ * Nothing global is assembled and no new communication is needed.
+ *
+ * Rows are assembled and multiplied independently (threads split the rows; every row sums
+ * its element blocks in the fixed ascending slot order), so the bits are the same for any
+ * thread count. They differ from ebe_apply's by round-off: the sums are associated
+ * differently. */
+#ifndef PARASOL_LBSR_H
+#define PARASOL_LBSR_H
+
+#include "decomp.h"
+
+typedef struct {
+  lidx nrow;        /* local nodes */
+  lidx nblk;        /* stored 3x3 blocks */
+  lidx *ptr;        /* nrow+1: row -> its blocks */
+  lidx *col;        /* nblk: column node, ascending within a row */
+  real *val;        /* 9 nblk: blocks, row-major */
+  lidx *spos;       /* nslot+1: slot k's corner blocks are pos[spos[k] .. spos[k+1]) */
+  lidx *pos;        /* for slot k (node n, corner a of element e) and each corner c of e:
+                       the block (n, conn_e[c]) */
+} lbsr;
+
+/* The pattern of decomposition d's element matrices (payload blocks have none). */
+int lbsr_create(const decomp *d, lbsr **out);
+void lbsr_destroy(lbsr **A);
+/* A = sum_e K_e from the stored element matrices (elem_block.K, panel layout). */
+void lbsr_assemble(lbsr *A, const decomp *d);
+/* y = A x (element mode, 3 values per local node). */
+void lbsr_apply(const lbsr *A, const real *x, real *y);
+
+#endif
