@@ -9,7 +9,10 @@ CC      := mpicc
 endif
 BUILD   ?= build
 HYPRE_INC ?= /usr/include/hypre
-CFLAGS  ?= -O2 -g
+# -O3: GCC's loop and SLP vectorizers; no FP reassociation or contraction on x86-64, so the
+# results are the same bits as -O2's (the airbag's history compared with cmp) and the
+# membrane kernels 1.38x faster (M3D4 2903 -> 2106 ns per element pass, parasol calibrate)
+CFLAGS  ?= -O3 -g
 CFLAGS  += -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Wall -Wextra -fopenmp -MMD -MP -I$(HYPRE_INC)
 LDLIBS  += -lmetis -lhwloc -lHYPRE -lm
 LDFLAGS += -fopenmp

@@ -40,7 +40,7 @@ enum {
 /* where a keyword may appear */
 enum { W_MODEL = 1, W_STEP = 2, W_ANY = 3 };
 
-#define KW_MAX_PARAMS 10  /* *SOLVER has the most (9) */
+#define KW_MAX_PARAMS 12  /* *SOLVER has the most (10) */
 typedef struct {
   const char *name;
   int where;
@@ -71,7 +71,8 @@ static const keyword_def deck_keywords[] = {
   [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
-                                     "PRECONDITIONER", "FORCING", "PREDICTOR", "PRODUCT"}},
+                                     "PRECONDITIONER", "FORCING", "PREDICTOR", "PRODUCT",
+                                     "GLOBALIZATION"}},
   [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
   [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
 };
@@ -258,7 +259,7 @@ static int parse_id(deck *d, const char *s, const char *what, gidx *out)
 
 static int parse_int(deck *d, const char *s, const char *what, int lo, int hi, int *out)
 {
-  gidx v;
+  gidx v = 0;
   CALL(parse_int64(d, s, what, lo, hi, &v));
   *out = (int)v;
   return 0;
@@ -1046,13 +1047,18 @@ static int kw_solver(deck *d, solver_opts *o)
     o->product = product_from_name(pd);
     if (!o->product) return ERR("PRODUCT=%.40s is unknown; use EBE or ASSEMBLED", pd);
   }
+  const char *gl = param_get(d, "GLOBALIZATION");
+  if (gl) {
+    o->globalization = globalization_from_name(gl);
+    if (!o->globalization) return ERR("GLOBALIZATION=%.40s is unknown; use LM or BACKTRACK", gl);
+  }
   return 0;
 }
 
 static int kw_begin(deck *d)
 {
   model *m = d->m;
-  const char *v;
+  const char *v = NULL;
   int created;
   if (d->kw != K_ELASTIC && d->kw != K_DENSITY && d->kw != K_DAMPING && d->kw != K_NOCOMP) d->mat = -1;
   switch (d->kw) {
@@ -1101,7 +1107,7 @@ static int kw_begin(deck *d)
     if (d->kw == K_NOCOMP) cur_mat(d)->no_compression = 1;
     break;
   case K_MEMSEC: case K_SOLSEC: case K_MASS: {
-    const char *es, *mat = "";
+    const char *es = NULL, *mat = "";
     CALL(param_need(d, "ELSET", &es));
     CALL(check_name(d, es, "element set name"));
     if (d->kw != K_MASS) { CALL(param_need(d, "MATERIAL", &mat)); CALL(check_name(d, mat, "material name")); }
@@ -1138,7 +1144,7 @@ static int kw_begin(deck *d)
     m->steps[m->nstep].kind = -1;
     m->steps[m->nstep].line = d->line;
     m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
-                                              PREDICT_DEFAULT, PRODUCT_DEFAULT};
+                                              PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT};
     m->nstep++;
     d->in_step = 1; d->step_line = d->line;
     break;

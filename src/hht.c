@@ -70,6 +70,7 @@ typedef struct {
   int last_its;                /* GMRES iterations of the last solve (max_it if capped), -1 before the first:
                                 * the amg and twolevel reuse rules read it */
   real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
+  real lm_mu;                  /* Levenberg-Marquardt weight on the inertia diagonal (GLOBALIZATION=LM) */
   real disp_floor;             /* smallest displacement scale of the correction test (below) */
   /* current increment's coefficients */
   hht_params hp;
@@ -408,6 +409,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
      * step overshoots by orders of magnitude) is halved, up to 6 times, until the
      * residual is below what it was; the element matrices come with each trial. */
     if (k > 0 && rn > 2.0 * prev_rel * ref && backtracks < 6 && lazy == 0) {
+      if (backtracks == 0 && rc->so.globalization == GLOB_LM && rc->dynamic) rc->lm_mu = fmax(1.0, 4.0 * rc->lm_mu);
       backtracks++;
       step_frac *= 0.5;
       timing_start(PH_NEWMARK);
@@ -416,6 +418,10 @@ static int newton(run_ctx *rc, real t1, real ramp)
       timing_stop(PH_NEWMARK);
       k--;
       continue;
+    }
+    if (backtracks == 0 && rc->lm_mu > 0) {   /* an accepted step: less damping */
+      rc->lm_mu *= 0.25;
+      if (rc->lm_mu < 1e-3) rc->lm_mu = 0;
     }
     step_frac = 1.0;
     backtracks = 0;
@@ -426,6 +432,10 @@ static int newton(run_ctx *rc, real t1, real ramp)
     /* nodal (mass, damping) diagonal of K_eff; element matrices are already stored */
     if (rc->dynamic) hht_nodal_diagonal(&rc->hp, n, rc->M, rc->C, rc->Dg);
     else memset(rc->Dg, 0, (size_t)n * sizeof(real));
+    if (rc->dynamic && rc->lm_mu > 0) {
+      for (lidx i = 0; i < n; i++) rc->Dg[i] *= 1.0 + rc->lm_mu;
+      timing_count(CNT_DAMPED, 1);
+    }
     const int use_amg = rc->so.precond == PRECOND_AMG;
     if (rc->so.product == PRODUCT_ASSEMBLED) {
       timing_start(PH_MATRICES);
@@ -865,6 +875,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         /* a restart builds its AMG hierarchy afresh: so does the run that goes on, so both
          * continue with the same bits */
         rc->cs_stale = 1;   /* likewise the coarse space */
+        rc->lm_mu = 0;      /* and the Newton damping, which the checkpoint does not hold */
         if (rc->amg) {
           amg_destroy(&rc->amg);
           if (!err) err = amg_create(comm, d, &rc->amg);

@@ -10,7 +10,8 @@
 void model_init(model *m)
 {
   memset(m, 0, sizeof *m);
-  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT};
+  m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT,
+                            GLOB_DEFAULT};
 }
 
 static void set_free(set *s, int n)
@@ -123,11 +124,13 @@ static const char *const precond_names[] = {"default", "jacobi", "amg", "bjacobi
 static const char *const forcing_names[] = {"default", "fixed", "ew"};
 static const char *const predictor_names[] = {"default", "newmark", "taylor"};
 static const char *const product_names[] = {"default", "ebe", "assembled"};
+static const char *const glob_names[] = {"default", "lm", "backtrack"};
 #define NNAMES(t) ((int)(sizeof t / sizeof t[0]))
 _Static_assert(NNAMES(precond_names) == PRECOND_TWOLEVEL + 1, "a name for every PRECOND_*");
 _Static_assert(NNAMES(forcing_names) == FORCING_EW + 1, "a name for every FORCING_*");
 _Static_assert(NNAMES(predictor_names) == PREDICT_TAYLOR + 1, "a name for every PREDICT_*");
 _Static_assert(NNAMES(product_names) == PRODUCT_ASSEMBLED + 1, "a name for every PRODUCT_*");
+_Static_assert(NNAMES(glob_names) == GLOB_BACKTRACK + 1, "a name for every GLOB_*");
 
 static const char *name_of(const char *const *names, int n, int v) { return v > 0 && v < n ? names[v] : names[0]; }
 /* enum of a name, any case; 0 (the "default" slot is not a name one can give) if unknown */
@@ -146,6 +149,8 @@ const char *predictor_name(int v) { return name_of(predictor_names, NNAMES(predi
 int predictor_from_name(const char *name) { return enum_of(predictor_names, NNAMES(predictor_names), name); }
 const char *product_name(int v) { return name_of(product_names, NNAMES(product_names), v); }
 int product_from_name(const char *name) { return enum_of(product_names, NNAMES(product_names), name); }
+const char *globalization_name(int v) { return name_of(glob_names, NNAMES(glob_names), v); }
+int globalization_from_name(const char *name) { return enum_of(glob_names, NNAMES(glob_names), name); }
 
 /* Not given: jacobi keeps the study's element-by-element product, the others take the
  * assembled one (the airbag's products 2.2x faster on 1 rank, 1.5x on 2; docs/SOLVER.md). */
@@ -165,9 +170,12 @@ solver_opts model_solver_opts(const model *m, int s)
    * decks and runs ask for it (FORCING=EW, --forcing ew).
    * The Newmark predictor (a1 = 0 as the first iterate) needs fewer Newton iterations than the
    * constant-acceleration Taylor one on every deck measured (the airbag: 1594 against 1839,
-   * 43.2 s against 48.0 s on 2 ranks with EW; docs/EXPERIMENTS.md §7). */
+   * 43.2 s against 48.0 s on 2 ranks with EW; docs/EXPERIMENTS.md §7).
+   * LM step control: no cut-back left on the airbag (3 with the halvings alone), 28.9 s
+   * against 31.8 s on 2 ranks, 45.6 s against 80.0 s for its first 150 steps on 1 rank
+   * (docs/THEORY.md). */
   const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED, PREDICT_NEWMARK,
-                           PRODUCT_DEFAULT};
+                           PRODUCT_DEFAULT, GLOB_LM};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
@@ -176,7 +184,7 @@ solver_opts model_solver_opts(const model *m, int s)
   /* the enum choices: 0 (PRECOND_DEFAULT, ...) is "not given"; the product stays so when
    * neither gives it (product_resolve decides, after --precond) */
 #define PICK_ENUM(f) o.f = ss->f ? ss->f : (ms->f ? ms->f : def.f)
-  PICK_ENUM(precond); PICK_ENUM(forcing); PICK_ENUM(predictor); PICK_ENUM(product);
+  PICK_ENUM(precond); PICK_ENUM(forcing); PICK_ENUM(predictor); PICK_ENUM(product); PICK_ENUM(globalization);
 #undef PICK_ENUM
   /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
    * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton

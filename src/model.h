@@ -76,6 +76,16 @@ enum { PREDICT_DEFAULT = 0, PREDICT_NEWMARK, PREDICT_TAYLOR };
 const char *predictor_name(int predictor);
 int predictor_from_name(const char *name);
 
+/* Newton's step control after a rejected step (the residual more than doubled: the step is
+ * halved until it is not, as always): lm also weights the inertia diagonal of the next
+ * solves by 1 + mu (Levenberg-Marquardt in the mass metric: mu = max(1, 4 mu) per rejection,
+ * mu / 4 per accepted step, kept across increments; dynamic steps only); backtrack: the
+ * halvings only (the fifth session's Newton). "lm", "backtrack"; GLOB_* of a name, any
+ * case, 0 if unknown. */
+enum { GLOB_DEFAULT = 0, GLOB_LM, GLOB_BACKTRACK };
+const char *globalization_name(int g);
+int globalization_from_name(const char *name);
+
 /* GMRES's operator product: ebe, the study's element-by-element K_e x_e; assembled, the
  * rank's element matrices summed once per Newton iteration into a local block-sparse
  * matrix (lbsr.h; same product to round-off, ~2x faster). Not given: ebe with jacobi (the
@@ -86,7 +96,7 @@ const char *product_name(int product);
 int product_from_name(const char *name);
 int product_resolve(int product, int precond);
 
-/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT) means
+/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT) means
  * "not given here". */
 typedef struct {
   real newton_tol;
@@ -98,6 +108,7 @@ typedef struct {
   int forcing;
   int predictor;
   int product;
+  int globalization;
 } solver_opts;
 
 typedef struct {

@@ -44,6 +44,7 @@ typedef enum {
   CNT_AMG_SETUPS, CNT_ELEM_EVALS,
   CNT_GMRES_MAX,       /* most GMRES iterations of one Newton solve (a maximum, not a sum) */
   CNT_COARSE_SETUPS,   /* two-level coarse space set-ups */
+  CNT_DAMPED,          /* Newton solves with the Levenberg-Marquardt inertia weight (GLOBALIZATION=LM) */
   CNT_COUNT
 } count_id;
 
