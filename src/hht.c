@@ -477,11 +477,10 @@ static int newton(run_ctx *rc, real t1, real ramp)
     /* linear tolerance: fixed, or the Eisenstat-Walker forcing term (hht.h) */
     real eta = rc->so.gmres_tol;
     if (rc->so.forcing == FORCING_EW) {
-      /* the half-step polish only ten times below Newton's tolerance: at the tolerance itself
-       * the residual left by the half-steps drifted, increment by increment, into what
-       * Jacobi-GMRES cannot reduce (the airbag with jacobi, 1 rank, stalled at 2.5e-6 at
-       * t = 37.4 ms; docs/THEORY.md) */
-      eta = hht_ew_forcing(k, rn, rc->res_prev, rc->eta_prev, rc->so.gmres_tol, 0.1 * tol * ref);
+      /* the half-step polish once the residual is inside Newton's tolerance (the fifth
+       * session put it at 0.1 tol after a stall that was the slack-stress jump, not the
+       * polish: docs/THEORY.md) */
+      eta = hht_ew_forcing(k, rn, rc->res_prev, rc->eta_prev, rc->so.gmres_tol, tol * ref);
       rc->eta_prev = eta;
     }
     rc->res_prev = rn;

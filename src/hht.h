@@ -14,7 +14,7 @@ typedef struct {
 /* Eisenstat-Walker forcing term of Newton iteration k (choice 2, gamma 0.9, alpha 2):
  * 0.1 at k = 0, else 0.9 (rn / rn_prev)^2, safeguarded by 0.9 eta_prev^2 when that exceeds
  * 0.1, capped at 0.1, never below floor (GMRES TOL). When the residual is already well inside
- * Newton's tolerance (rn <= rn_conv; newton() passes 0.1 NEWTON TOL ref) the solve only feeds
+ * Newton's tolerance (rn <= rn_conv; newton() passes NEWTON TOL ref) the solve only feeds
  * the correction test, so a half-step is enough: eta >= 0.5 (docs/THEORY.md). */
 real hht_ew_forcing(int k, real rn, real rn_prev, real eta_prev, real floor, real rn_conv);
 
