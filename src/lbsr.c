@@ -71,7 +71,7 @@ int lbsr_create(const decomp *d, lbsr **out)
   }
   free(where);
   A->nblk = nb;
-  A->val = ps_calloc((size_t)9 * nb + 1, sizeof *A->val);
+  A->val = ps_calloc((size_t)LBSR_BS * nb + 1, sizeof *A->val);
   *out = A;
   return PS_OK;
 }
@@ -91,11 +91,9 @@ static inline __attribute__((always_inline)) void add_row(const int nnode, const
                                                          const lidx *pos, real *val)
 {
   const int nd = 3 * nnode;
-  for (int c = 0; c < nnode; c++) {
-    real *B = val + 9 * (size_t)pos[c];
+  for (int c = 0; c < nnode; c++)
     for (int r = 0; r < 3; r++)
-      for (int q = 0; q < 3; q++) B[3 * r + q] += Ke[ebe_kidx(nd, 3 * a + r, 3 * c + q)];
-  }
+      for (int q = 0; q < 3; q++) val[lbsr_at(pos[c], r, q)] += Ke[ebe_kidx(nd, 3 * a + r, 3 * c + q)];
 }
 
 void lbsr_assemble(lbsr *A, const decomp *d)
@@ -104,7 +102,7 @@ void lbsr_assemble(lbsr *A, const decomp *d)
    * found by a forward scan from the row's previous slot */
 #pragma omp parallel for schedule(static) if (A->nrow >= LBSR_OMP_MIN)
   for (lidx n = 0; n < A->nrow; n++) {
-    memset(A->val + 9 * (size_t)A->ptr[n], 0, (size_t)(9 * (A->ptr[n + 1] - A->ptr[n])) * sizeof(real));
+    memset(A->val + LBSR_BS * (size_t)A->ptr[n], 0, (size_t)(LBSR_BS * (A->ptr[n + 1] - A->ptr[n])) * sizeof(real));
     int bi = 0;
     for (lidx q = d->slot_ptr[n]; q < d->slot_ptr[n + 1]; q++) {
       const lidx k = d->slot[q];
@@ -126,20 +124,28 @@ void lbsr_assemble(lbsr *A, const decomp *d)
   }
 }
 
-void lbsr_apply(const lbsr *A, const real *x, real *y)
+/* x86-64: an AVX2 clone beside the baseline one (ifunc), as ebe.c's product: one block
+ * column is one 4-wide vector; no FMA in the "avx2" target and the same operations in the
+ * same order per row (s_r += (B_r0 x0 + B_r1 x1) + B_r2 x2), so the same bits. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(PARASOL_NO_CLONES)
+#define LBSR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define LBSR_CLONES
+#endif
+
+LBSR_CLONES void lbsr_apply(const lbsr *A, const real *x, real *y)
 {
   const lidx *ptr = A->ptr, *col = A->col;
   const real *val = A->val;
 #pragma omp parallel for schedule(static) if (A->nrow >= LBSR_OMP_MIN)
   for (lidx n = 0; n < A->nrow; n++) {
-    real s0 = 0, s1 = 0, s2 = 0;
+    real s[4] = {0, 0, 0, 0};
     for (lidx j = ptr[n]; j < ptr[n + 1]; j++) {
-      const real *B = val + 9 * (size_t)j, *xc = x + 3 * (size_t)col[j];
+      const real *B = val + LBSR_BS * (size_t)j, *xc = x + 3 * (size_t)col[j];
       const real x0 = xc[0], x1 = xc[1], x2 = xc[2];
-      s0 += B[0] * x0 + B[1] * x1 + B[2] * x2;
-      s1 += B[3] * x0 + B[4] * x1 + B[5] * x2;
-      s2 += B[6] * x0 + B[7] * x1 + B[8] * x2;
+#pragma omp simd
+      for (int r = 0; r < 4; r++) s[r] += (B[r] * x0 + B[4 + r] * x1) + B[8 + r] * x2;
     }
-    y[3 * (size_t)n] = s0; y[3 * (size_t)n + 1] = s1; y[3 * (size_t)n + 2] = s2;
+    y[3 * (size_t)n] = s[0]; y[3 * (size_t)n + 1] = s[1]; y[3 * (size_t)n + 2] = s[2];
   }
 }
