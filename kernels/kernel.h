@@ -28,6 +28,15 @@ enum {
 /* Wrinkling state per Gauss point (stored as unsigned char). */
 enum { WRINKLE_TAUT = 0, WRINKLE_WRINKLED = 1, WRINKLE_SLACK = 2 };
 
+/* x86-64 (GCC): an AVX2 clone of a hot function beside the baseline one, picked at load time
+ * (ifunc). The "avx2" target has no FMA, so no multiply-add is contracted: both clones do the
+ * same operations in the same order and give the same bits (histories compared with cmp). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(PARASOL_NO_CLONES)
+#define PS_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PS_CLONES
+#endif
+
 #define KERN_MAX_NODES 9
 #define KERN_MAX_GP 9
 #define KERN_MAX_DOF 27

@@ -135,13 +135,15 @@ membrane_core(const int nn, const kernel_rule *rule, const real *X, const real *
   return KERN_OK;
 }
 
-static int membrane_t3(const real *X, const real *u, const membrane_sec *s, real sigma0,
+/* AVX2 clones (kernel.h): M3D4 2106 -> 1860 ns, M3D9 12800 -> 11870 ns per element pass
+ * with matrices (parasol calibrate) */
+PS_CLONES static int membrane_t3(const real *X, const real *u, const membrane_sec *s, real sigma0,
                        real *r, real *K, unsigned char *w)
 { return membrane_core(3, kernel_rule_of(ELEM_M3D3, 0), X, u, s, sigma0, r, K, w); }
-static int membrane_q4(const real *X, const real *u, const membrane_sec *s, real sigma0,
+PS_CLONES static int membrane_q4(const real *X, const real *u, const membrane_sec *s, real sigma0,
                        real *r, real *K, unsigned char *w)
 { return membrane_core(4, kernel_rule_of(ELEM_M3D4, 0), X, u, s, sigma0, r, K, w); }
-static int membrane_q9(const real *X, const real *u, const membrane_sec *s, real sigma0,
+PS_CLONES static int membrane_q9(const real *X, const real *u, const membrane_sec *s, real sigma0,
                        real *r, real *K, unsigned char *w)
 { return membrane_core(9, kernel_rule_of(ELEM_M3D9, 0), X, u, s, sigma0, r, K, w); }
 

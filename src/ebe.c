@@ -373,15 +373,8 @@ static inline __attribute__((always_inline)) void block_scatter(const elem_block
   }
 }
 
-/* x86-64: an AVX2 clone beside the baseline one, picked at load time (ifunc); the same
- * additions in the same order, no FMA (not in the "avx2" target), so the same bits. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(PARASOL_NO_CLONES)
-#define EBE_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define EBE_CLONES
-#endif
-
-EBE_CLONES void ebe_apply(ebe_ctx *e, const real *x, real *y)
+/* an AVX2 clone beside the baseline one (PS_CLONES, kernel.h): the same bits */
+PS_CLONES void ebe_apply(ebe_ctx *e, const real *x, real *y)
 {
   decomp *d = e->d;
   const int serial = omp_get_max_threads() == 1;

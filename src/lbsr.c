@@ -124,16 +124,10 @@ void lbsr_assemble(lbsr *A, const decomp *d)
   }
 }
 
-/* x86-64: an AVX2 clone beside the baseline one (ifunc), as ebe.c's product: one block
- * column is one 4-wide vector; no FMA in the "avx2" target and the same operations in the
- * same order per row (s_r += (B_r0 x0 + B_r1 x1) + B_r2 x2), so the same bits. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(PARASOL_NO_CLONES)
-#define LBSR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define LBSR_CLONES
-#endif
-
-LBSR_CLONES void lbsr_apply(const lbsr *A, const real *x, real *y)
+/* An AVX2 clone beside the baseline one (PS_CLONES, kernel.h): one block column is one
+ * 4-wide vector, the same operations in the same order per row (s_r += (B_r0 x0 + B_r1 x1)
+ * + B_r2 x2), so the same bits. */
+PS_CLONES void lbsr_apply(const lbsr *A, const real *x, real *y)
 {
   const lidx *ptr = A->ptr, *col = A->col;
   const real *val = A->val;
