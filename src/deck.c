@@ -1016,6 +1016,18 @@ static int param_intv(deck *d, const char *name, int lo, int *out)
   return v ? parse_int(d, v, name, lo, INT_MAX, out) : 0;
 }
 
+/* NAME=choice of *SOLVER into *out (left as it is when not given); an unknown choice is an
+ * error that lists the valid ones. */
+static int param_enum(deck *d, const char *name, int (*from_name)(const char *), const char *choices, int *out)
+{
+  const char *v = param_get(d, name);
+  if (!v) return 0;
+  int e = from_name(v);
+  if (!e) return ERR("%s=%.40s is unknown; use %s", name, v, choices);
+  *out = e;
+  return 0;
+}
+
 static int kw_solver(deck *d, solver_opts *o)
 {
   int g;
@@ -1027,31 +1039,11 @@ static int kw_solver(deck *d, solver_opts *o)
   CALL(param_intv(d, "MAX ITER", 1, &o->max_iter));
   CALL(param_intv(d, "RESTART", 1, &o->restart));
   CALL(param_intv(d, "MAX GMRES", 1, &o->max_gmres));
-  const char *p = param_get(d, "PRECONDITIONER");
-  if (p) {
-    o->precond = precond_from_name(p);
-    if (!o->precond) return ERR("PRECONDITIONER=%.40s is unknown; use JACOBI, BJACOBI, TWOLEVEL or AMG", p);
-  }
-  const char *f = param_get(d, "FORCING");
-  if (f) {
-    o->forcing = forcing_from_name(f);
-    if (!o->forcing) return ERR("FORCING=%.40s is unknown; use EW or FIXED", f);
-  }
-  const char *pr = param_get(d, "PREDICTOR");
-  if (pr) {
-    o->predictor = predictor_from_name(pr);
-    if (!o->predictor) return ERR("PREDICTOR=%.40s is unknown; use NEWMARK or TAYLOR", pr);
-  }
-  const char *pd = param_get(d, "PRODUCT");
-  if (pd) {
-    o->product = product_from_name(pd);
-    if (!o->product) return ERR("PRODUCT=%.40s is unknown; use EBE or ASSEMBLED", pd);
-  }
-  const char *gl = param_get(d, "GLOBALIZATION");
-  if (gl) {
-    o->globalization = globalization_from_name(gl);
-    if (!o->globalization) return ERR("GLOBALIZATION=%.40s is unknown; use LM or BACKTRACK", gl);
-  }
+  CALL(param_enum(d, "PRECONDITIONER", precond_from_name, "JACOBI, BJACOBI, TWOLEVEL or AMG", &o->precond));
+  CALL(param_enum(d, "FORCING", forcing_from_name, "EW or FIXED", &o->forcing));
+  CALL(param_enum(d, "PREDICTOR", predictor_from_name, "NEWMARK or TAYLOR", &o->predictor));
+  CALL(param_enum(d, "PRODUCT", product_from_name, "EBE or ASSEMBLED", &o->product));
+  CALL(param_enum(d, "GLOBALIZATION", globalization_from_name, "LM or BACKTRACK", &o->globalization));
   return 0;
 }
 
