@@ -19,7 +19,7 @@ typedef struct {
    * a file read back): written as comments, never read. Index: the cost class, ELEM_* or
    * ELEM_NTYPES + membrane type for the wrinkling figure (the file's order). */
   double kernel[ELEM_NTYPES + 3];     /* the kernel alone on one element, ns */
-  double assemble[ELEM_NTYPES + 3];   /* of the weight, the CSR assembly, ns */
+  double assemble[ELEM_NTYPES + 3];   /* of the weight, the local block assembly, ns */
   double force_only[ELEM_NTYPES + 3]; /* a force-only pass (no matrices, no assembly), ns */
   double cable_drag;                  /* the T3D2 weight for cables with air drag, ns */
 } balance_weights;
@@ -93,7 +93,7 @@ void balance_report_ranks(const model *m, const int *part, int nparts,
  * MASS) build a single-type model of 2048 elements in memory, set it up as a run sets up
  * one rank (MPI_COMM_SELF) and time what one Newton iteration's element phase costs per
  * element: localize, element pass with matrices and the element loads (membrane pressure),
- * node gather, globalize, CSR assembly for amg; thread CPU, one thread, fastest of 5
+ * node gather, globalize, the local block assembly of the assembled product; thread CPU, one thread, fastest of 5
  * batches, about `seconds` in all. Each element carries its share of its nodes. Fills w
  * (source "calibrated on HOST") and the kernel-only, assembly, force-only and drag-cable
  * figures. Needs MPI initialised; uses one OpenMP thread (restored after) and resets the

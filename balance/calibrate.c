@@ -5,9 +5,10 @@
  * Two measurements per cost class (M3D3, M3D4, M3D9 taut and wrinkled, T3D2, MASS):
  *   - the weight: one Newton iteration's element work on a single-type model of
  *     CALIB_NELEM elements, built in memory and set up as a run sets up one rank
- *     (decomp_create, ebe_create, amg_create on MPI_COMM_SELF): localize of u, the element
+ *     (decomp_create, ebe_create, lbsr_create on MPI_COMM_SELF): localize of u, the element
  *     pass with matrices (elem_local, kernel, element loads, corner store, node gather),
- *     globalize of F, and the CSR assembly of the amg preconditioner; thread CPU time of the
+ *     globalize of F, and the assembly of the local block matrix that the default
+ *     (assembled) product multiplies (lbsr.h); thread CPU time of the
  *     whole, divided by the element count. An element thus carries its share of its nodes'
  *     gather and assembly rows (a structured single-type mesh: ~4 nodes per Q9, 1 per Q4,
  *     1/2 per T3, 1 per cable of a chain, 1 per point mass), which is what the parachute
@@ -15,7 +16,7 @@
  *   - the kernel alone on one element (the former calibration), kept as comments in the
  *     weights file. */
 #include "internal.h"
-#include "../src/amg.h"
+#include "../src/lbsr.h"
 #include "../src/comm.h"
 #include "../src/ebe.h"
 #include "../src/error.h"
@@ -207,8 +208,8 @@ static void calib_state(const decomp *d, int kind, int wrinkle, real *u, real *v
 }
 
 typedef struct {
-  double total;      /* ns per element: pass with matrices + globalize + CSR assembly */
-  double assemble;   /* ... of which the CSR assembly */
+  double total;      /* ns per element: pass with matrices + globalize + block assembly */
+  double assemble;   /* ... of which the block assembly */
   double force;      /* ns per element of a force-only pass (Newton's lazy evaluations) */
 } calib_pass_t;
 
@@ -222,12 +223,12 @@ static int calib_pass(int kind, int type, int wrinkle, int drag, double budget, 
   int *owner = ps_calloc((size_t)m.nnode, sizeof *owner);
   decomp *d = NULL;
   ebe_ctx *e = NULL;
-  amg *a = NULL;
+  lbsr *a = NULL;
   int st = decomp_create(MPI_COMM_SELF, &m, part, owner, &d);
   free(part); free(owner);
   if (st) { model_destroy(&m); return st; }
   st = ebe_create(d, &e);
-  if (!st) st = amg_create(MPI_COMM_SELF, d, &a);
+  if (!st) st = lbsr_create(d, &a);
   if (st) { ebe_destroy(&e); decomp_destroy(&d); model_destroy(&m); return st; }
   for (int bi = 0; bi < d->nblock; bi++) {   /* element loads as ebe_set_time leaves them */
     const elem_block *b = &d->blocks[bi];
@@ -242,9 +243,6 @@ static int calib_pass(int kind, int type, int wrinkle, int drag, double budget, 
   }
   size_t nv = (size_t)(3 * d->nloc + 3);
   real *u = ps_calloc(nv, sizeof *u), *v = ps_calloc(nv, sizeof *v), *F = ps_calloc(nv, sizeof *F);
-  real *Dg = ps_calloc(nv, sizeof *Dg);
-  unsigned char *fixed = ps_calloc(nv, 1);
-  for (size_t i = 0; i < 3 * (size_t)d->nown; i++) Dg[i] = 1.0;
   calib_state(d, kind, wrinkle, u, v);
   const double ne = (double)d->nelem;
   double best = HUGE_VAL, best_asm = 0, best_force = HUGE_VAL;
@@ -262,7 +260,7 @@ static int calib_pass(int kind, int type, int wrinkle, int drag, double budget, 
         int ks = ebe_force_for_elems(e, u, v, 0.9, 50.0, 1, F);
         comm_globalize(d->trace, F, 3);
         double t1 = calib_now();
-        st = amg_assemble(a, Dg, fixed);
+        lbsr_assemble(a, d);
         timing_stop(PH_MATRICES);
         double t2 = calib_now();
         /* the lazy evaluation of a converging Newton iteration: forces only */
@@ -286,8 +284,8 @@ static int calib_pass(int kind, int type, int wrinkle, int drag, double budget, 
   }
   timing_reset();
   res->total = best; res->assemble = best_asm; res->force = best_force;
-  free(u); free(v); free(F); free(Dg); free(fixed);
-  amg_destroy(&a);
+  free(u); free(v); free(F);
+  lbsr_destroy(&a);
   ebe_destroy(&e);
   decomp_destroy(&d);
   model_destroy(&m);
@@ -300,7 +298,6 @@ int balance_calibrate(balance_weights *w, double seconds)
   int init = 0;
   MPI_Initialized(&init);
   CHECK(init, PS_EINTERNAL, "calibrate: MPI is not initialised (the element pass needs MPI_COMM_SELF)");
-  CALL(amg_library_init());   /* idempotent; main has done it already */
   balance_weights_default(w);
   /* one thread: a rank's element-phase CPU with --threads 1, as the balance study runs */
   int nthr = omp_get_max_threads();

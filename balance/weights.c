@@ -134,7 +134,7 @@ int balance_weights_write(const char *path, const balance_weights *w)
   if (w->kernel[0] > 0)
     fprintf(f, "# measured by parasol calibrate: one Newton iteration's element phase per element\n"
                "# (localize, element pass with matrices and membrane pressure, node gather, globalize,\n"
-               "# CSR assembly for amg) on a 2048-element single-type model, each element with its\n"
+               "# local block assembly) on a 2048-element single-type model, each element with its\n"
                "# share of its nodes. Columns below the weights: kernel alone on one element, the\n"
                "# assembly part of the weight, a force-only pass (ns; comments, not read).\n");
   balance_weights tmp = *w;

@@ -1,5 +1,5 @@
 /* t111_calibrate_pass: `parasol calibrate` times the element phase as a run executes it (the
- * element pass with matrices, loads, gather and the amg CSR assembly), not the kernel alone.
+ * element pass with matrices, loads, gather and the local block assembly), not the kernel alone.
  * Structural assertions, with margins far outside timing noise:
  *   - every class with an element matrix has a positive assembly part, smaller than its weight;
  *   - the weight is at least the kernel alone (the pass calls it once per element), and for a
