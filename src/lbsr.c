@@ -14,9 +14,12 @@ typedef struct { const elem_block *b; lidx i; int a; } slot_ref;
 
 static slot_ref slot_of(const decomp *d, lidx k)
 {
-  int bi = 0;
-  while (bi + 1 < d->nblock && d->blocks[bi + 1].slot0 <= k) bi++;
-  const elem_block *b = &d->blocks[bi];
+  int lo = 0, hi = d->nblock - 1;   /* the last block with slot0 <= k (binary search) */
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (d->blocks[mid].slot0 <= k) lo = mid; else hi = mid - 1;
+  }
+  const elem_block *b = &d->blocks[lo];
   lidx off = k - b->slot0;
   return (slot_ref){b, off / b->nnode, (int)(off % b->nnode)};
 }
@@ -34,9 +37,11 @@ int lbsr_create(const decomp *d, lbsr **out)
   A->nrow = nrow;
   A->ptr = ps_calloc((size_t)nrow + 1, sizeof *A->ptr);
   A->spos = ps_calloc((size_t)d->nslot + 1, sizeof *A->spos);
+  A->sblock = ps_calloc((size_t)d->nslot + 1, sizeof *A->sblock);
   /* corner blocks per slot (payload slots: none), then the pattern row by row */
   for (lidx k = 0; k < d->nslot; k++) {
     slot_ref s = slot_of(d, k);
+    A->sblock[k] = (int)(s.b - d->blocks);
     A->spos[k + 1] = A->spos[k] + (s.b->type == ELEM_MASS ? 0 : s.b->nnode);
   }
   A->pos = ps_malloc(((size_t)A->spos[d->nslot] + 1) * sizeof *A->pos);
@@ -80,7 +85,7 @@ void lbsr_destroy(lbsr **Ap)
 {
   lbsr *A = *Ap;
   if (!A) return;
-  free(A->ptr); free(A->col); free(A->val); free(A->spos); free(A->pos);
+  free(A->ptr); free(A->col); free(A->val); free(A->spos); free(A->sblock); free(A->pos);
   free(A);
   *Ap = NULL;
 }
@@ -98,16 +103,12 @@ static inline __attribute__((always_inline)) void add_row(const int nnode, const
 
 void lbsr_assemble(lbsr *A, const decomp *d)
 {
-  /* slots of one block are contiguous and ascending per node, so the block of a slot is
-   * found by a forward scan from the row's previous slot */
 #pragma omp parallel for schedule(static) if (A->nrow >= LBSR_OMP_MIN)
   for (lidx n = 0; n < A->nrow; n++) {
     memset(A->val + LBSR_BS * (size_t)A->ptr[n], 0, (size_t)(LBSR_BS * (A->ptr[n + 1] - A->ptr[n])) * sizeof(real));
-    int bi = 0;
     for (lidx q = d->slot_ptr[n]; q < d->slot_ptr[n + 1]; q++) {
       const lidx k = d->slot[q];
-      while (bi + 1 < d->nblock && d->blocks[bi + 1].slot0 <= k) bi++;
-      const elem_block *b = &d->blocks[bi];
+      const elem_block *b = &d->blocks[A->sblock[k]];
       if (b->type == ELEM_MASS) continue;
       const lidx off = k - b->slot0, i = off / b->nnode;
       const int a = (int)(off % b->nnode);

@@ -24,6 +24,7 @@ typedef struct {
   lidx *col;        /* nblk: column node, ascending within a row */
   real *val;        /* LBSR_BS nblk: blocks by column, each column padded to 4 (lbsr_at) */
   lidx *spos;       /* nslot+1: slot k's corner blocks are pos[spos[k] .. spos[k+1]) */
+  int *sblock;      /* nslot: the element block of slot k */
   lidx *pos;        /* for slot k (node n, corner a of element e) and each corner c of e:
                        the block (n, conn_e[c]) */
 } lbsr;
