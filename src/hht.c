@@ -259,6 +259,21 @@ static void add_bcs(run_ctx *rc, const bc *b, gidx nb)
   }
 }
 
+solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o)
+{
+  solver_opts so = model_solver_opts(m, s);
+  if (o->forcing != FORCING_DEFAULT) so.forcing = o->forcing;
+  if (o->precond != PRECOND_DEFAULT && o->precond != so.precond) {
+    so.precond = o->precond;
+    const int step_cap = s >= 0 && s < m->nstep ? m->steps[s].solver.max_gmres : -1;
+    if (step_cap < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
+      so.max_gmres = so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi, twolevel: 2000 */
+  }
+  if (o->product != PRODUCT_DEFAULT) so.product = o->product;
+  so.product = product_resolve(so.product, so.precond);
+  return so;
+}
+
 /* Set up everything that depends on step s: BCs, element loads, gravity, point loads. */
 static void step_setup(run_ctx *rc, int s)
 {
@@ -295,15 +310,7 @@ static void step_setup(run_ctx *rc, int s)
     rc->cl_val[rc->ncl] = st->cloads[k].value;
     rc->cl_amp[rc->ncl++] = st->cloads[k].amp;
   }
-  rc->so = model_solver_opts(m, s);
-  if (rc->o->forcing != FORCING_DEFAULT) rc->so.forcing = rc->o->forcing;
-  if (rc->o->precond != PRECOND_DEFAULT && rc->o->precond != rc->so.precond) {
-    rc->so.precond = rc->o->precond;
-    if (st->solver.max_gmres < 0 && m->solver.max_gmres < 0)   /* the preconditioner's default */
-      rc->so.max_gmres = rc->so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi, twolevel: 2000 */
-  }
-  if (rc->o->product != PRODUCT_DEFAULT) rc->so.product = rc->o->product;
-  rc->so.product = product_resolve(rc->so.product, rc->so.precond);
+  rc->so = solver_step_opts(m, s, rc->o);
   /* the element pass stores what the preconditioner needs while K_e is in cache */
   rc->cs_stale = 1;   /* the fixed dofs may have changed: a new basis */
   ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_TWOLEVEL ? EBE_CAPTURE_BLOCKS
@@ -663,11 +670,10 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   if (inj && sscanf(inj, "%d:%lld", &rc->inject_rank, &rc->inject_inc) != 2) rc->inject_rank = -1;
   int need_amg = 0, need_two = 0, need_lb = 0;
   for (int s = 0; s < m->nstep; s++) {
-    solver_opts so = model_solver_opts(m, s);
-    int pc = o->precond != PRECOND_DEFAULT ? o->precond : so.precond;
-    need_amg |= pc == PRECOND_AMG;
-    need_two |= pc == PRECOND_TWOLEVEL;
-    need_lb |= product_resolve(o->product != PRODUCT_DEFAULT ? o->product : so.product, pc) == PRODUCT_ASSEMBLED;
+    const solver_opts so = solver_step_opts(m, s, o);
+    need_amg |= so.precond == PRECOND_AMG;
+    need_two |= so.precond == PRECOND_TWOLEVEL;
+    need_lb |= so.product == PRODUCT_ASSEMBLED;
   }
   if (need_lb) {
     timing_start(PH_COMM_SETUP);

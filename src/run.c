@@ -209,15 +209,13 @@ int run_command(int argc, char **argv)
   timing_stop(PH_COMM_SETUP);
   free(part); free(owner);
   if (st) { model_destroy(&m); return st; }
-  /* the first step's preconditioner, forcing and product, for the header and the timing report */
-  const solver_opts so0 = model_solver_opts(&m, 0);
-  const int pcode = a.precond != PRECOND_DEFAULT ? a.precond : so0.precond;
-  const int fcode = a.forcing != FORCING_DEFAULT ? a.forcing : so0.forcing;
-  const int rcode = product_resolve(a.product != PRODUCT_DEFAULT ? a.product : so0.product, pcode);
-  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, rcode, nranks, nthreads, topoline, warn, bindnote);
-
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.precond,
                         a.checkpoint_every, a.restart, 10, a.forcing, a.product};
+  /* the first step's preconditioner, forcing and product, for the header and the timing report */
+  const solver_opts so0 = solver_step_opts(&m, 0, &so);
+  const int pcode = so0.precond, fcode = so0.forcing, rcode = so0.product;
+  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, rcode, nranks, nthreads, topoline, warn, bindnote);
+
   solver_summary sum;
   st = solver_run(comm, &m, d, &so, &sum);
   char failmsg[4096] = "";

@@ -27,6 +27,12 @@ typedef struct {
   char reason[256];
 } solver_summary;
 
+/* The solver options step s runs with: the deck's (model_solver_opts) under the command
+ * line's --precond, --forcing and --product, the product resolved (product_resolve) and,
+ * when --precond changed the preconditioner and no deck gives MAX GMRES, that
+ * preconditioner's default cap. */
+solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o);
+
 /* Run every step of m on this rank's part d (collective). Returns PS_OK, PS_EINPUT (an
  * output could not be written) or PS_ENUMERIC (a step failed after all cut-backs; the
  * last converged state has been written). */
