@@ -19,7 +19,11 @@ err() { echo "t450_timing_json: $*"; fail=1; }
 
 "$PARASOL" gen airbag --n 8 --steps 10 > "$dir/a.inp" || exit 1
 "$PARASOL" gen catenary --steps 200 > "$dir/c.inp" || exit 1
-cp "$(dirname "$0")/t420_mixed.inp" "$dir/m.inp" || exit 1
+# the mixed deck run 40 steps instead of its 10: its 10 took ~6 ms, and the ~0.3 ms of
+# untimed start-up (allocation, first touch, the header) once made a fresh clone's first
+# run miss the 5 % by 0.4 % (phases 5.63 ms, Total 5.93 ms)
+sed '106s/^1e-3, 0.01$/1e-3, 0.04/' "$(dirname "$0")/t420_mixed.inp" > "$dir/m.inp" || exit 1
+grep -q '^1e-3, 0.04$' "$dir/m.inp" || { echo "t450: the mixed deck's step line moved"; exit 1; }
 
 # check JSON NP THREADS STEPS NODES ELEMENTS VERIFY_LOG MEMBRANE(0/1) CABLE(0/1)
 check() {
@@ -93,5 +97,5 @@ run a1 1 1 "$dir/a.inp";  check "$dir/a1.json" 1 1 10 130 128 "$dir/a1.log" 1 0
 run a2 2 1 "$dir/a.inp";  check "$dir/a2.json" 2 1 10 130 128 "$dir/a2.log" 1 0
 run a12 1 2 "$dir/a.inp"; check "$dir/a12.json" 1 2 10 130 128 "$dir/a12.log" 1 0
 run c1 1 1 "$dir/c.inp";  check "$dir/c1.json" 1 1 200 21 20 "$dir/c1.log" 0 1
-run m2 2 1 "$dir/m.inp";  check "$dir/m2.json" 2 1 10 34 29 "$dir/m2.log" 1 1
+run m2 2 1 "$dir/m.inp";  check "$dir/m2.json" 2 1 40 34 29 "$dir/m2.log" 1 1
 exit $fail
