@@ -71,6 +71,9 @@ typedef struct {
                                 * the amg and twolevel reuse rules read it */
   real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
   real lm_mu;                  /* Levenberg-Marquardt weight on the inertia diagonal (GLOBALIZATION=LM) */
+  int kept_ok;                 /* the stored element matrices, assembled blocks and preconditioner are those
+                                * of a solve of this increment or of the last accepted one (TANGENT=KEPT may
+                                * solve with them); 0 after a cut-back, a new step or a checkpoint */
   real disp_floor;             /* smallest displacement scale of the correction test (below) */
   /* current increment's coefficients */
   hht_params hp;
@@ -270,6 +273,7 @@ solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o)
       so.max_gmres = so.precond == PRECOND_AMG ? 200 : 2000;   /* jacobi, bjacobi, twolevel: 2000 */
   }
   if (o->product != PRODUCT_DEFAULT) so.product = o->product;
+  if (o->tangent != TANGENT_DEFAULT) so.tangent = o->tangent;
   so.product = product_resolve(so.product, so.precond);
   return so;
 }
@@ -371,6 +375,11 @@ static int newton(run_ctx *rc, real t1, real ramp)
   timing_stop(PH_NEWMARK);
   real ref = 0, dun = 0, incn = 0;
   const real tol = rc->so.newton_tol;
+  /* TANGENT=KEPT: the last increment took one Newton solve (a settled structure, whose
+   * predictor is likely within a few tolerances): the predictor's residual comes first,
+   * alone, and the last matrices may solve for its correction (below) */
+  const int keep = rc->so.tangent == TANGENT_KEPT;
+  const int settled = keep && rc->kept_ok && rc->newton_its_inc == 1;
   rc->newton_its_inc = 0;
   rc->gmres_its_inc = 0;
   real prev_rel = HUGE_VAL, step_frac = 1.0;
@@ -380,7 +389,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
      * evaluation is likely the last: compute forces only, and the element matrices only
      * if another iteration is needed. */
     if (lazy) lazy = 2;
-    else lazy = k > 0 && prev_rel <= 1e2 * tol;
+    else lazy = (k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled);
+    if (lazy != 1) rc->kept_ok = 0;   /* the stored matrices are about to change */
     timing_start(PH_MATRICES);
     int st = residual(rc, lazy != 1);
     timing_stop(PH_MATRICES);
@@ -433,8 +443,17 @@ static int newton(run_ctx *rc, real t1, real ramp)
     step_frac = 1.0;
     backtracks = 0;
     if (k >= rc->so.max_iter) return INC_NEWTON;
+    /* TANGENT=KEPT: a correction from the matrices of the last solve where they serve as
+     * well as fresh ones: the residual is already inside NEWTON TOL (only the correction
+     * test is left, and any fair estimate of the error passes it), or the predictor of a
+     * settled increment is within TANGENT_KEPT_BAND tolerances. Within the band but during
+     * a transient (residual above tolerance after a solve) kept matrices stalled Newton on
+     * the airbag (14 cut-backs with a band of 10 tol for every iteration): not used there
+     * (docs/THEORY.md). */
+    const int kept = lazy == 1 && keep && rc->kept_ok &&
+                     (rn <= tol * ref || (k == 0 && rn <= TANGENT_KEPT_BAND * tol * ref));
     prev_rel = rn / ref;
-    if (lazy == 1) { k--; continue; }   /* same iterate again, now with the matrices */
+    if (lazy == 1 && !kept) { k--; continue; }   /* same iterate again, now with the matrices */
     lazy = 0;
     /* nodal (mass, damping) diagonal of K_eff; element matrices are already stored */
     if (rc->dynamic) hht_nodal_diagonal(&rc->hp, n, rc->M, rc->C, rc->Dg);
@@ -444,7 +463,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
       timing_count(CNT_DAMPED, 1);
     }
     const int use_amg = rc->so.precond == PRECOND_AMG;
-    if (rc->so.product == PRODUCT_ASSEMBLED) {
+    if (kept) timing_count(CNT_KEPT, 1);
+    if (rc->so.product == PRODUCT_ASSEMBLED && !kept) {
       timing_start(PH_MATRICES);
       timing_start(PH_MAT_ASSEMBLE);
       lbsr_assemble(rc->lb, rc->d);
@@ -457,6 +477,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
       timing_stop(PH_MATRICES);
       if (ae) return INC_LINEAR;
     }
+    rc->kept_ok = 1;
     timing_start(PH_GMRES);
     int fresh = 0;   /* AMG: the hierarchy was built for this matrix */
     if (use_amg) {
@@ -518,8 +539,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
     }
     timing_stop(PH_GMRES);
     if (rc->trace_newton && rc->rank == 0)
-      fprintf(stderr, "    gmres: eta %.3e  %d iterations  %s  |r|/|b| %.3e\n", eta, gr.iterations,
-              gmres_reason_name(gr.reason), gr.rnorm / fmax(gr.rnorm0, 1e-300));
+      fprintf(stderr, "    gmres: eta %.3e  %d iterations  %s  |r|/|b| %.3e%s\n", eta, gr.iterations,
+              gmres_reason_name(gr.reason), gr.rnorm / fmax(gr.rnorm0, 1e-300), kept ? "  (kept matrices)" : "");
     rc->last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
     if (rc->cs && rc->cs_ref_its < 0) rc->cs_ref_its = rc->last_its;
     if (gr.reason == GMRES_DIVERGED_NANORINF) return INC_NONFINITE;
@@ -764,6 +785,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   for (int s = s0; s < m->nstep && !err; s++) {
     const step *st = &m->steps[s];
     step_setup(rc, s);
+    rc->kept_ok = 0;
     rc->dynamic = st->kind == STEP_DYNAMIC;
     rc->alpha = rc->dynamic ? st->alpha : 0.0;
     int ofreq = st->output_freq ? st->output_freq : m->output_freq;
@@ -812,6 +834,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         if (r == INC_OK) break;
         if (cut >= o->max_cutbacks) break;
         cut++;
+        rc->kept_ok = 0;
         sum->cutbacks++;
         timing_count(CNT_CUTBACKS, 1);
         h *= 0.5;
@@ -881,6 +904,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
          * continue with the same bits */
         rc->cs_stale = 1;   /* likewise the coarse space */
         rc->lm_mu = 0;      /* and the Newton damping, which the checkpoint does not hold */
+        rc->kept_ok = 0;    /* and the stored matrices */
         if (rc->amg) {
           amg_destroy(&rc->amg);
           if (!err) err = amg_create(comm, d, &rc->amg);

@@ -96,7 +96,20 @@ const char *product_name(int product);
 int product_from_name(const char *name);
 int product_resolve(int product, int precond);
 
-/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT) means
+/* Newton's matrices: fresh, the element matrices at every Newton iterate (full Newton);
+ * kept, a correction is solved with those of the last evaluation (the iterate before, or
+ * the last one of the previous increment) where they are as good: when the residual is
+ * already inside NEWTON TOL and only the correction test is left, and at the predictor of
+ * an increment after one that took a single Newton solve (a settled structure) when its
+ * residual is within TANGENT_KEPT_BAND tolerances. Same residual, same convergence test.
+ * "fresh", "kept"; TANGENT_* of a name, any case, 0 if unknown. */
+enum { TANGENT_DEFAULT = 0, TANGENT_FRESH, TANGENT_KEPT };
+#define TANGENT_KEPT_BAND 10.0
+const char *tangent_name(int tangent);
+int tangent_from_name(const char *name);
+
+/* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT,
+ * TANGENT_DEFAULT) means
  * "not given here". */
 typedef struct {
   real newton_tol;
@@ -109,6 +122,7 @@ typedef struct {
   int predictor;
   int product;
   int globalization;
+  int tangent;
 } solver_opts;
 
 typedef struct {

@@ -260,12 +260,13 @@ enum { G_MAT, G_GMRES, G_TOTAL, G_WAIT, G_THR_IMB, G_PRED, G_N };
 
 static const char *const count_json[CNT_COUNT] = {
   "steps", "newton_iterations", "gmres_iterations", "messages", "bytes", "cutbacks",
-  "amg_setups", "elem_evals", "gmres_max_per_newton", "coarse_setups", "damped_solves"
+  "amg_setups", "elem_evals", "gmres_max_per_newton", "coarse_setups", "damped_solves", "kept_solves"
 };
 static const char *const count_text[CNT_COUNT] = {
   "steps", "Newton iterations", "GMRES iterations", "messages", "bytes", "cut-backs",
   "AMG set-ups", "element evaluations", "most GMRES iterations in one Newton iteration",
-  "coarse space set-ups", "damped Newton solves"
+  "coarse space set-ups", "damped Newton solves",
+  "Newton solves with kept matrices"
 };
 static int count_summed(int c) { return c == CNT_MESSAGES || c == CNT_BYTES || c == CNT_ELEM_EVALS; }
 
@@ -426,6 +427,8 @@ static int write_json(const char *path, const timing_info *info, const reduced *
   json_str(f, info ? info->forcing : NULL);
   fputs(",\n  \"product\": ", f);
   json_str(f, info ? info->product : NULL);
+  fputs(",\n  \"tangent\": ", f);
+  json_str(f, info ? info->tangent : NULL);
   fputs(",\n  \"deck\": ", f);
   json_str(f, info ? info->deck : NULL);
   fprintf(f, ",\n  \"model\": {\"nodes\": %lld, \"elements\": %lld, \"equations\": %lld",

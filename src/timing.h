@@ -45,6 +45,7 @@ typedef enum {
   CNT_GMRES_MAX,       /* most GMRES iterations of one Newton solve (a maximum, not a sum) */
   CNT_COARSE_SETUPS,   /* two-level coarse space set-ups */
   CNT_DAMPED,          /* Newton solves with the Levenberg-Marquardt inertia weight (GLOBALIZATION=LM) */
+  CNT_KEPT,            /* Newton solves with the element matrices of an earlier iterate (TANGENT=KEPT) */
   CNT_COUNT
 } count_id;
 
@@ -78,6 +79,7 @@ typedef struct {
   double predicted_share;
   const char *forcing;      /* "ew" or "fixed" (NULL: not given) */
   const char *product;      /* "ebe" or "assembled" (NULL: not given) */
+  const char *tangent;      /* "fresh" or "kept" (NULL: not given) */
 } timing_info;
 
 /* Total: the driver times every top-level section (Table 2 rows) and PH_TOTAL from start

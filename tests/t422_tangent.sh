@@ -1,0 +1,43 @@
+#!/bin/sh
+# t422_tangent: Newton's matrices kept near convergence (*SOLVER, TANGENT=KEPT, the default)
+# change the work, not the answer. A 16x16 airbag (gen airbag --n 16 --steps 150: inflation
+# from flat, then the settled bag) on 2 ranks, TANGENT=KEPT against TANGENT=FRESH:
+#   - KEPT solves some corrections with kept matrices (kept_solves > 0), FRESH none;
+#   - every solve assembles the local blocks unless it is a kept one: calls of the assembly
+#     phase + kept_solves = GMRES solves (so a kept solve really skips the matrices);
+#   - the centre histories agree to 1e-8 of their largest value at NEWTON TOL 1e-6
+#     (measured 4.8e-11: the kept solves only happen where the residual is already inside
+#     the tolerance or a settled increment's predictor is within 10 tolerances);
+#   - the static Hencky disc gives the same centre deflection with both to 1e-8.
+PARASOL=${PARASOL:-build/parasol}
+dir=$(mktemp -d) || exit 1
+trap 'rm -rf "$dir"' EXIT
+export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
+fail=0
+err() { echo "t422_tangent: $*"; fail=1; }
+count() { sed -n "s/.*\"$2\": *\([0-9]*\).*/\1/p" "$1"; }
+calls() { sed -n "s/.*\"name\": \"$2\", \"calls\": *\([0-9]*\).*/\1/p" "$1"; }
+
+"$PARASOL" gen airbag --n 16 --steps 150 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
+"$PARASOL" gen hencky --n 4 > "$dir/h.inp" || { echo "gen hencky failed"; exit 1; }
+for t in KEPT FRESH; do
+  awk -v t=$t '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, TANGENT=" t }' "$dir/a.inp" > "$dir/a-$t.inp"
+  timeout 120 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/a-$t.inp" --out "$dir/o-$t" --quiet \
+    --timing-json "$dir/$t.json" > "$dir/$t.log" 2>&1 || { err "$t run failed"; tail -5 "$dir/$t.log"; }
+  awk -v t=$t '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, TANGENT=" t }' "$dir/h.inp" > "$dir/h-$t.inp"
+  timeout 60 "$PARASOL" run "$dir/h-$t.inp" --out "$dir/h-$t" --quiet > "$dir/h-$t.log" 2>&1 || err "hencky $t run failed"
+done
+k=$(count "$dir/KEPT.json" kept_solves); [ -n "$k" ] && [ "$k" -gt 0 ] || err "KEPT: kept_solves '$k', want > 0"
+n=$(count "$dir/FRESH.json" kept_solves); [ "$n" = 0 ] || err "FRESH: kept_solves '$n', want 0"
+for t in KEPT FRESH; do
+  a=$(calls "$dir/$t.json" "assembly (local blocks, AMG CSR)")
+  g=$(calls "$dir/$t.json" "GMRES solver")
+  kk=$(count "$dir/$t.json" kept_solves)
+  [ -n "$a" ] && [ -n "$g" ] && [ $((a + kk)) -eq "$g" ] || err "$t: assemblies $a + kept $kk != solves $g"
+done
+. tests/hist_cmp.sh
+r=$(cmp_hist "$dir/o-KEPT/history-CENTER.csv" "$dir/o-FRESH/history-CENTER.csv" 1e-8) || err "airbag KEPT and FRESH differ: $r"
+hk=$(ls "$dir"/h-KEPT/history-*.csv 2>/dev/null | head -1)
+[ -n "$hk" ] || err "hencky: no history written"
+[ -n "$hk" ] && { r=$(cmp_hist "$hk" "$dir/h-FRESH/$(basename "$hk")" 1e-8) || err "hencky KEPT and FRESH differ: $r"; }
+exit $fail
