@@ -126,8 +126,11 @@ void lbsr_assemble(lbsr *A, const decomp *d)
 }
 
 /* An AVX2 clone beside the baseline one (PS_CLONES, kernel.h): one block column is one
- * 4-wide vector, the same operations in the same order per row (s_r += (B_r0 x0 + B_r1 x1)
- * + B_r2 x2), so the same bits. */
+ * 4-wide vector (an unaligned load; its fourth lane, the next value in val, is summed into
+ * s[3] and dropped), the same operations in the same order per row (s_r += (B_r0 x0 +
+ * B_r1 x1) + B_r2 x2), so the same bits. 9 values per block instead of the 12 of columns
+ * padded to four: 25 % less memory, the airbag's product 64.5 -> 63.3 us on 2 ranks
+ * (two accumulators, even and odd blocks: 68 us, and other bits). */
 PS_CLONES void lbsr_apply(const lbsr *A, const real *x, real *y)
 {
   const lidx *ptr = A->ptr, *col = A->col;
@@ -139,7 +142,7 @@ PS_CLONES void lbsr_apply(const lbsr *A, const real *x, real *y)
       const real *B = val + LBSR_BS * (size_t)j, *xc = x + 3 * (size_t)col[j];
       const real x0 = xc[0], x1 = xc[1], x2 = xc[2];
 #pragma omp simd
-      for (int r = 0; r < 4; r++) s[r] += (B[r] * x0 + B[4 + r] * x1) + B[8 + r] * x2;
+      for (int r = 0; r < 4; r++) s[r] += (B[r] * x0 + B[3 + r] * x1) + B[6 + r] * x2;
     }
     y[3 * (size_t)n] = s[0]; y[3 * (size_t)n + 1] = s[1]; y[3 * (size_t)n + 2] = s[2];
   }

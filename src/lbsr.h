@@ -22,17 +22,18 @@ typedef struct {
   lidx nblk;        /* stored 3x3 blocks */
   lidx *ptr;        /* nrow+1: row -> its blocks */
   lidx *col;        /* nblk: column node, ascending within a row */
-  real *val;        /* LBSR_BS nblk: blocks by column, each column padded to 4 (lbsr_at) */
+  real *val;        /* LBSR_BS nblk + 1: blocks by column (lbsr_at), one padding value at the end */
   lidx *spos;       /* nslot+1: slot k's corner blocks are pos[spos[k] .. spos[k+1]) */
   int *sblock;      /* nslot: the element block of slot k */
   lidx *pos;        /* for slot k (node n, corner a of element e) and each corner c of e:
                        the block (n, conn_e[c]) */
 } lbsr;
 
-/* Block j's entry (r, c): columns of four, the fourth 0, so that one column is one 4-wide
- * vector in the product (lbsr.c). */
-#define LBSR_BS 12
-static inline size_t lbsr_at(lidx j, int r, int c) { return (size_t)LBSR_BS * (size_t)j + 4 * (size_t)c + (size_t)r; }
+/* Block j's entry (r, c): 9 values by columns. The product loads each column as a 4-wide
+ * vector whose fourth lane is the next column's (or block's, or the padding value's) first
+ * entry and ignores that lane (lbsr.c). */
+#define LBSR_BS 9
+static inline size_t lbsr_at(lidx j, int r, int c) { return (size_t)LBSR_BS * (size_t)j + 3 * (size_t)c + (size_t)r; }
 
 /* The pattern of decomposition d's element matrices (payload blocks have none). */
 int lbsr_create(const decomp *d, lbsr **out);
