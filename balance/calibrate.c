@@ -75,7 +75,8 @@ static double calib_time(int kind, int type, int wrinkle, double budget)
   unsigned char ws[9];
   int slack;
   const real g[3] = {0, 0, -9.81};
-  if (kind == 0) calib_membrane_state(type, wrinkle, X, u);
+  real geo[KERN_MAX_GP * (2 * KERN_MAX_NODES + 7)];   /* as the solver: reference geometry once */
+  if (kind == 0) { calib_membrane_state(type, wrinkle, X, u); membrane_geom_elem(type, X, geo); }
   else {
     memset(X, 0, sizeof X); memset(u, 0, sizeof u);
     X[3] = 0.25; u[3] = 0.0025; u[4] = 0.001; u[5] = -0.002;
@@ -87,7 +88,7 @@ static double calib_time(int kind, int type, int wrinkle, double budget)
     for (;;) {
       for (long i = 0; i < n; i++) {
         u[0] += 1e-12;    /* a changing input keeps the call inside the loop */
-        if (kind == 0) membrane_force_elem(type, X, u, &ms, 0, r, K, ws);
+        if (kind == 0) membrane_force_elem_geo(type, geo, u, &ms, 0, r, K, ws);
         else if (kind == 1) cable_force_elem(X, u, &cs, r, K, &slack);
         else { mass_lumped_elem(ELEM_MASS, X, 0, 998.0, mm); gravity_force_elem(1, mm, g, r); }
         calib_sink += r[0];

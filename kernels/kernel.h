@@ -64,6 +64,15 @@ typedef struct {
 int membrane_force_elem(int type, const real *X, const real *u, const membrane_sec *s,
                         real sigma0, real *r, real *K, unsigned char *wstate);
 
+/* The same from the element's reference geometry, computed once (the reference does not
+ * change): membrane_geom_size(type) reals per element (0 for a type that is not a membrane),
+ * filled by membrane_geom_elem (KERN_OK, KERN_INVERTED for a degenerate reference — the
+ * evaluation then returns it too — or KERN_NONFINITE). Same bits as membrane_force_elem. */
+int membrane_geom_size(int type);
+int membrane_geom_elem(int type, const real *X, real *geo);
+int membrane_force_elem_geo(int type, const real *geo, const real *u, const membrane_sec *s,
+                            real sigma0, real *r, real *K, unsigned char *wstate);
+
 /* Green-Lagrange strain and 2nd P-K stress (membrane stress times 1, i.e. per unit
  * reference thickness NOT multiplied by t) at each Gauss point, in the local frame
  * (components 11, 22, 12; strain as tensor component E12, not engineering shear).

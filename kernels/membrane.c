@@ -46,20 +46,26 @@ frame_point(int nn, const real *X, const real *dx, const real *de, real *B1, rea
   return detJ;
 }
 
-/* Green-Lagrange strain (E11, E22, 2 E12) at a point from the frame derivatives B1, B2:
- * F_alpha = R_alpha + H_alpha with R = dX/ds (orthonormal reference frame vectors) and
- * H = du/ds, E = (R.H + H.R + H.H)/2. Computing |F|^2 - 1 instead would cancel ~16 digits
- * against 1 and floor Newton's residual near 1e-10 on small strains. F1, F2 out. */
+/* R_alpha = dX/ds_alpha (the orthonormal reference frame vectors) from B1, B2 */
 static inline __attribute__((always_inline)) void
-strain_from_gradients(const int nn, const real *B1, const real *B2, const real *X, const real *u,
-                      real F1[3], real F2[3], real Ev[3])
+frame_vectors(const int nn, const real *B1, const real *B2, const real *X, real R1[3], real R2[3])
 {
-  real H1[3] = {0, 0, 0}, H2[3] = {0, 0, 0}, R1[3] = {0, 0, 0}, R2[3] = {0, 0, 0};
+  for (int i = 0; i < 3; i++) { R1[i] = 0; R2[i] = 0; }
   for (int a = 0; a < nn; a++)
-    for (int i = 0; i < 3; i++) {
-      H1[i] += B1[a] * u[3 * a + i]; H2[i] += B2[a] * u[3 * a + i];
-      R1[i] += B1[a] * X[3 * a + i]; R2[i] += B2[a] * X[3 * a + i];
-    }
+    for (int i = 0; i < 3; i++) { R1[i] += B1[a] * X[3 * a + i]; R2[i] += B2[a] * X[3 * a + i]; }
+}
+
+/* Green-Lagrange strain (E11, E22, 2 E12) at a point from the frame derivatives B1, B2 and
+ * frame vectors R1, R2: F_alpha = R_alpha + H_alpha with H = du/ds, E = (R.H + H.R + H.H)/2.
+ * Computing |F|^2 - 1 instead would cancel ~16 digits against 1 and floor Newton's residual
+ * near 1e-10 on small strains. F1, F2 out. */
+static inline __attribute__((always_inline)) void
+strain_from_frame(const int nn, const real *B1, const real *B2, const real *R1, const real *R2,
+                  const real *u, real F1[3], real F2[3], real Ev[3])
+{
+  real H1[3] = {0, 0, 0}, H2[3] = {0, 0, 0};
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) { H1[i] += B1[a] * u[3 * a + i]; H2[i] += B2[a] * u[3 * a + i]; }
   for (int i = 0; i < 3; i++) { F1[i] = R1[i] + H1[i]; F2[i] = R2[i] + H2[i]; }
   Ev[0] = R1[0] * H1[0] + R1[1] * H1[1] + R1[2] * H1[2] + 0.5 * (H1[0] * H1[0] + H1[1] * H1[1] + H1[2] * H1[2]);
   Ev[1] = R2[0] * H2[0] + R2[1] * H2[1] + R2[2] * H2[2] + 0.5 * (H2[0] * H2[0] + H2[1] * H2[1] + H2[2] * H2[2]);
@@ -67,21 +73,46 @@ strain_from_gradients(const int nn, const real *B1, const real *B2, const real *
           H1[0] * H2[0] + H1[1] * H2[1] + H1[2] * H2[2];
 }
 
+static inline __attribute__((always_inline)) void
+strain_from_gradients(const int nn, const real *B1, const real *B2, const real *X, const real *u,
+                      real F1[3], real F2[3], real Ev[3])
+{
+  real R1[3], R2[3];
+  frame_vectors(nn, B1, B2, X, R1, R2);
+  strain_from_frame(nn, B1, B2, R1, R2, u, F1, F2, Ev);
+}
+
+/* The reference geometry of one element (membrane_geom_elem): per Gauss point g, at
+ * geo + g (2 nn + 7): B1[nn], B2[nn], R1[3], R2[3], detJ (0: degenerate) */
+static inline __attribute__((always_inline)) int
+geom_core(const int nn, const kernel_rule *rule, const real *X, real *geo)
+{
+  int st = KERN_OK;
+  for (int g = 0; g < rule->ng; g++) {
+    real *p = geo + (size_t)g * (2 * nn + 7);
+    const real detJ = frame_point(nn, X, rule->dNxi + g * nn, rule->dNeta + g * nn, p, p + nn);
+    frame_vectors(nn, p, p + nn, X, p + 2 * nn, p + 2 * nn + 3);
+    p[2 * nn + 6] = detJ;
+    if (detJ == 0) st = KERN_INVERTED;
+  }
+  return st;
+}
+
 /* The optimized force/tangent, specialized by the compiler for each (nn, ng). */
 static inline __attribute__((always_inline)) int
-membrane_core(const int nn, const kernel_rule *rule, const real *X, const real *u,
+membrane_core(const int nn, const kernel_rule *rule, const real *geo, const real *u,
               const membrane_sec *s, real sigma0, real *r, real *K, unsigned char *wstate)
 {
   const int nd = 3 * nn, ng = rule->ng;
-  if (!all_finite(nd, X, u)) return KERN_NONFINITE;
+  if (!all_finite(nd, u, u)) return KERN_NONFINITE;
   for (int i = 0; i < nd; i++) r[i] = 0;
   if (K) memset(K, 0, sizeof(real) * nd * nd);
   for (int g = 0; g < ng; g++) {
-    real B1[KERN_MAX_NODES], B2[KERN_MAX_NODES];
-    const real detJ = frame_point(nn, X, rule->dNxi + g * nn, rule->dNeta + g * nn, B1, B2);
+    const real *pg = geo + (size_t)g * (2 * nn + 7);
+    const real *B1 = pg, *B2 = pg + nn, detJ = pg[2 * nn + 6];
     if (detJ == 0) return KERN_INVERTED;
     real F1[3], F2[3], Ev[3];
-    strain_from_gradients(nn, B1, B2, X, u, F1, F2, Ev);
+    strain_from_frame(nn, B1, B2, pg + 2 * nn, pg + 2 * nn + 3, u, F1, F2, Ev);
     real S[3], D[9];
     const int st = wrinkle_stress_point(Ev, s->E, s->nu, sigma0, s->wrinkle, S, K ? D : NULL);
     if (wstate && s->wrinkle) wstate[g] = (unsigned char)st;
@@ -137,25 +168,54 @@ membrane_core(const int nn, const kernel_rule *rule, const real *X, const real *
 
 /* AVX2 clones (kernel.h): M3D4 2106 -> 1860 ns, M3D9 12800 -> 11870 ns per element pass
  * with matrices (parasol calibrate) */
-PS_CLONES static int membrane_t3(const real *X, const real *u, const membrane_sec *s, real sigma0,
+PS_CLONES static int membrane_t3(const real *geo, const real *u, const membrane_sec *s, real sigma0,
                        real *r, real *K, unsigned char *w)
-{ return membrane_core(3, kernel_rule_of(ELEM_M3D3, 0), X, u, s, sigma0, r, K, w); }
-PS_CLONES static int membrane_q4(const real *X, const real *u, const membrane_sec *s, real sigma0,
+{ return membrane_core(3, kernel_rule_of(ELEM_M3D3, 0), geo, u, s, sigma0, r, K, w); }
+PS_CLONES static int membrane_q4(const real *geo, const real *u, const membrane_sec *s, real sigma0,
                        real *r, real *K, unsigned char *w)
-{ return membrane_core(4, kernel_rule_of(ELEM_M3D4, 0), X, u, s, sigma0, r, K, w); }
-PS_CLONES static int membrane_q9(const real *X, const real *u, const membrane_sec *s, real sigma0,
+{ return membrane_core(4, kernel_rule_of(ELEM_M3D4, 0), geo, u, s, sigma0, r, K, w); }
+PS_CLONES static int membrane_q9(const real *geo, const real *u, const membrane_sec *s, real sigma0,
                        real *r, real *K, unsigned char *w)
-{ return membrane_core(9, kernel_rule_of(ELEM_M3D9, 0), X, u, s, sigma0, r, K, w); }
+{ return membrane_core(9, kernel_rule_of(ELEM_M3D9, 0), geo, u, s, sigma0, r, K, w); }
+
+int membrane_geom_size(int type)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  return rule ? rule->ng * (2 * rule->nn + 7) : 0;
+}
+
+int membrane_geom_elem(int type, const real *X, real *geo)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (!rule) return KERN_INVERTED;
+  if (!all_finite(3 * rule->nn, X, X)) return KERN_NONFINITE;
+  switch (type) {
+  case ELEM_M3D3: return geom_core(3, rule, X, geo);
+  case ELEM_M3D4: return geom_core(4, rule, X, geo);
+  default: return geom_core(9, rule, X, geo);
+  }
+}
+
+int membrane_force_elem_geo(int type, const real *geo, const real *u, const membrane_sec *s,
+                            real sigma0, real *r, real *K, unsigned char *wstate)
+{
+  switch (type) {
+  case ELEM_M3D3: return membrane_t3(geo, u, s, sigma0, r, K, wstate);
+  case ELEM_M3D4: return membrane_q4(geo, u, s, sigma0, r, K, wstate);
+  case ELEM_M3D9: return membrane_q9(geo, u, s, sigma0, r, K, wstate);
+  default: return KERN_INVERTED;
+  }
+}
 
 int membrane_force_elem(int type, const real *X, const real *u, const membrane_sec *s,
                         real sigma0, real *r, real *K, unsigned char *wstate)
 {
-  switch (type) {
-  case ELEM_M3D3: return membrane_t3(X, u, s, sigma0, r, K, wstate);
-  case ELEM_M3D4: return membrane_q4(X, u, s, sigma0, r, K, wstate);
-  case ELEM_M3D9: return membrane_q9(X, u, s, sigma0, r, K, wstate);
-  default: return KERN_INVERTED;
-  }
+  real geo[KERN_MAX_GP * (2 * KERN_MAX_NODES + 7)];
+  const int st = membrane_geom_elem(type, X, geo);
+  if (st == KERN_NONFINITE) return st;
+  if (st == KERN_INVERTED && !kernel_rule_of(type, 0)) return st;
+  /* an inverted reference: the evaluation says so (after the NaN check on u, as before) */
+  return membrane_force_elem_geo(type, geo, u, s, sigma0, r, K, wstate);
 }
 
 int membrane_stress_elem(int type, const real *X, const real *u, const membrane_sec *s,

@@ -29,6 +29,8 @@ typedef struct {
   ebe_load *loads;
   real **pe, **ce, **cv;  /* per block: pressure, drag coefficient, c*v_air per element (NULL: none) */
   real **fscale;          /* per block, per element: |R_e|^2 + |P_e|^2 of the last force pass */
+  real **geo;             /* per membrane block: each element's reference geometry (membrane_geom_elem),
+                           * NULL where some element's reference is degenerate (then from X each time) */
   int nthreads;
   double *thread_cpu;     /* per-thread CPU seconds in the element phase */
 } ebe_ctx;

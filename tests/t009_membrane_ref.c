@@ -1,6 +1,8 @@
 /* t009_membrane_ref: the optimized membrane_force_elem equals the straightforward _ref twin to
  * round-off (r and K, relative 1e-12) for every membrane type, random curved elements and
- * states (taut, wrinkled, slack, prestress), and force-only calls give the same r. */
+ * states (taut, wrinkled, slack, prestress), and force-only calls give the same r; the
+ * evaluation from the cached reference geometry (membrane_geom_elem + _geo, what the solver
+ * runs) gives the same bits as membrane_force_elem, and reports a degenerate reference. */
 #include "kernel_test.h"
 
 int main(void)
@@ -20,6 +22,20 @@ int main(void)
     const int a = membrane_force_elem(type, X, u, &s, sg0, r, K, w1);
     const int b = membrane_force_elem_ref(type, X, u, &s, sg0, r2, K2, w2);
     membrane_force_elem(type, X, u, &s, sg0, r3, NULL, NULL);
+    real geo[KERN_MAX_GP * (2 * KERN_MAX_NODES + 7)], r4[27], K4[729];
+    unsigned char w4[9];
+    EXPECT(membrane_geom_size(type) == kernel_ngauss(type) * (2 * nn + 7), "%s: geometry size", kernel_name(type));
+    EXPECT(membrane_geom_elem(type, X, geo) == KERN_OK, "%s: geometry rc", kernel_name(type));
+    EXPECT(membrane_force_elem_geo(type, geo, u, &s, sg0, r4, K4, w4) == KERN_OK, "%s: _geo rc", kernel_name(type));
+    EXPECT(memcmp(r, r4, sizeof(real) * (size_t)nd) == 0 && memcmp(K, K4, sizeof(real) * (size_t)(nd * nd)) == 0,
+           "%s trial %d: cached geometry gives other bits", kernel_name(type), trial);
+    if (s.wrinkle) EXPECT(memcmp(w1, w4, (size_t)kernel_ngauss(type)) == 0, "%s: _geo states differ", kernel_name(type));
+    if (trial < 3) {   /* a collapsed reference: both paths say inverted */
+      real Xc[27];
+      for (int i = 0; i < nd; i++) Xc[i] = (i % 3 == 0) ? X[i] : 0;   /* all nodes on a line */
+      EXPECT(membrane_geom_elem(type, Xc, geo) == KERN_INVERTED, "%s: collapsed geometry not inverted", kernel_name(type));
+      EXPECT(membrane_force_elem_geo(type, geo, u, &s, sg0, r4, NULL, NULL) == KERN_INVERTED, "%s: _geo of collapsed", kernel_name(type));
+    }
     EXPECT(a == KERN_OK && b == KERN_OK, "rc %d %d", a, b);
     EXPECT(diffnorm(nd, r, r2) <= 1e-12 * norm(nd, r2), "%s trial %d: r differs from _ref by %.3e", kernel_name(type), trial, diffnorm(nd, r, r2) / norm(nd, r2));
     EXPECT(diffnorm(nd * nd, K, K2) <= 1e-12 * norm(nd * nd, K2), "%s trial %d: K differs from _ref by %.3e", kernel_name(type), trial, diffnorm(nd * nd, K, K2) / norm(nd * nd, K2));

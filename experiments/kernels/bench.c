@@ -81,6 +81,23 @@ static void k_membrane_fk(int e, int type, int wr)
   membrane_force_elem(type, Xb[e], ub[e], &sec, 0, r_, K_, ws);
   sink += r_[0] + K_[7];
 }
+/* the solver's path: the reference geometry cached once (membrane_geom_elem, not timed
+ * after the first call of a case), membrane_force_elem_geo per call */
+static real Gb[MAXB][KERN_MAX_GP * (2 * KERN_MAX_NODES + 7)];
+static int gb_type = -1;
+static void k_membrane_geo(int e, int type, int wr, int withK)
+{
+  if (gb_type != type) {
+    for (int k = 0; k < MAXB; k++) membrane_geom_elem(type, Xb[k], Gb[k]);
+    gb_type = type;
+  }
+  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr};
+  unsigned char ws[9];
+  membrane_force_elem_geo(type, Gb[e], ub[e], &sec, 0, r_, withK ? K_ : NULL, ws);
+  sink += r_[0] + (withK ? K_[7] : 0);
+}
+static void k_membrane_fg(int e, int type, int wr) { k_membrane_geo(e, type, wr, 0); }
+static void k_membrane_fkg(int e, int type, int wr) { k_membrane_geo(e, type, wr, 1); }
 static void k_membrane_fk_ref(int e, int type, int wr)
 {
   membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr};
@@ -155,6 +172,8 @@ int main(int argc, char **argv)
     {"M3D4 force wrinkling", ELEM_M3D4, k_membrane_f, 1, 1, "force"},
     {"M3D4 force+tangent wrinkling", ELEM_M3D4, k_membrane_fk, 1, 1, "force+tangent"},
     {"M3D4 force+tangent _ref", ELEM_M3D4, k_membrane_fk_ref, 0, 0, "force+tangent_ref"},
+    {"M3D4 force wrinkling (geo)", ELEM_M3D4, k_membrane_fg, 1, 1, "force_geo"},
+    {"M3D4 force+tangent wrinkling (geo)", ELEM_M3D4, k_membrane_fkg, 1, 1, "force+tangent_geo"},
     {"M3D9 force", ELEM_M3D9, k_membrane_f, 0, 0, "force"},
     {"M3D9 force+tangent", ELEM_M3D9, k_membrane_fk, 0, 0, "force+tangent"},
     {"M3D9 force wrinkling", ELEM_M3D9, k_membrane_f, 1, 1, "force"},
