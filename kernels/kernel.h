@@ -110,6 +110,9 @@ int mass_consistent_elem(int type, const real *X, real rho, real section_value, 
  * n the normal by the node order (right hand: (x,1 x x,2)). Positive p acts against
  * the normal (Abaqus). f[3n] out; Kl[(3n)^2] out = -df/du (NULL: skip), not symmetric. */
 int pressure_force_elem(int type, const real *X, const real *u, real p, real *f, real *Kl);
+/* The same for an element whose reference is known not to be degenerate (membrane_geom_elem
+ * returned KERN_OK for it): the check is skipped; same bits. */
+int pressure_force_elem_valid(int type, const real *X, const real *u, real p, real *f, real *Kl);
 
 /* Gravity: f[3n] = m_a * g (per node, from the lumped masses m[n]). */
 void gravity_force_elem(int nnode, const real *m, const real g[3], real *f);

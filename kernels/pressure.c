@@ -5,26 +5,31 @@
  * stiffness: exact for the polynomial integrands of T3 (1 pt), Q4 (2x2) and Q9 (3x3). */
 #include "kernel.h"
 
-int pressure_force_elem(int type, const real *X, const real *u, real p, real *f, real *Kl)
+/* The kernel; nn and check compile-time constants in the callers below. check = 0: the
+ * caller knows the reference is not degenerate (membrane_geom_elem said so), and the
+ * reference tangents are not formed at all. */
+static inline __attribute__((always_inline)) int
+pressure_core(const int nn, const int check, const kernel_rule *rule, const real *X, const real *u, real p,
+              real *f, real *Kl)
 {
-  const kernel_rule *rule = kernel_rule_of(type, 0);
-  if (!rule) return KERN_INVERTED;
-  const int nn = rule->nn, nd = 3 * nn;
+  const int nd = 3 * nn;
   real x[3 * KERN_MAX_NODES], z = p * 0;
   for (int i = 0; i < nd; i++) { z += X[i] * 0 + u[i] * 0; x[i] = X[i] + u[i]; f[i] = 0; }
   if (z != 0) return KERN_NONFINITE;
   if (Kl) for (int i = 0; i < nd * nd; i++) Kl[i] = 0;
   for (int g = 0; g < rule->ng; g++) {
     const real *N = rule->N + g * nn, *dx = rule->dNxi + g * nn, *de = rule->dNeta + g * nn;
-    real G1[3] = {0, 0, 0}, G2[3] = {0, 0, 0}, a1[3] = {0, 0, 0}, a2[3] = {0, 0, 0};
+    real a1[3] = {0, 0, 0}, a2[3] = {0, 0, 0};
     for (int a = 0; a < nn; a++)
-      for (int i = 0; i < 3; i++) {
-        G1[i] += dx[a] * X[3 * a + i]; G2[i] += de[a] * X[3 * a + i];
-        a1[i] += dx[a] * x[3 * a + i]; a2[i] += de[a] * x[3 * a + i];
-      }
-    const real R0 = G1[1] * G2[2] - G1[2] * G2[1], R1 = G1[2] * G2[0] - G1[0] * G2[2],
-               R2 = G1[0] * G2[1] - G1[1] * G2[0];
-    if (!(R0 * R0 + R1 * R1 + R2 * R2 > 0)) return KERN_INVERTED;
+      for (int i = 0; i < 3; i++) { a1[i] += dx[a] * x[3 * a + i]; a2[i] += de[a] * x[3 * a + i]; }
+    if (check) {
+      real G1[3] = {0, 0, 0}, G2[3] = {0, 0, 0};
+      for (int a = 0; a < nn; a++)
+        for (int i = 0; i < 3; i++) { G1[i] += dx[a] * X[3 * a + i]; G2[i] += de[a] * X[3 * a + i]; }
+      const real R0 = G1[1] * G2[2] - G1[2] * G2[1], R1 = G1[2] * G2[0] - G1[0] * G2[2],
+                 R2 = G1[0] * G2[1] - G1[1] * G2[0];
+      if (!(R0 * R0 + R1 * R1 + R2 * R2 > 0)) return KERN_INVERTED;
+    }
     const real n[3] = {a1[1] * a2[2] - a1[2] * a2[1], a1[2] * a2[0] - a1[0] * a2[2],
                        a1[0] * a2[1] - a1[1] * a2[0]};
     const real pw = p * rule->w[g];
@@ -45,4 +50,29 @@ int pressure_force_elem(int type, const real *X, const real *u, real p, real *f,
     }
   }
   return KERN_OK;
+}
+
+int pressure_force_elem(int type, const real *X, const real *u, real p, real *f, real *Kl)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (!rule) return KERN_INVERTED;
+  return pressure_core(rule->nn, 1, rule, X, u, p, f, Kl);
+}
+
+/* specialized per node count (the loops unroll; AVX2 clones, kernel.h: same bits) */
+PS_CLONES static int pressure_t3(const real *X, const real *u, real p, real *f, real *Kl)
+{ return pressure_core(3, 0, kernel_rule_of(ELEM_M3D3, 0), X, u, p, f, Kl); }
+PS_CLONES static int pressure_q4(const real *X, const real *u, real p, real *f, real *Kl)
+{ return pressure_core(4, 0, kernel_rule_of(ELEM_M3D4, 0), X, u, p, f, Kl); }
+PS_CLONES static int pressure_q9(const real *X, const real *u, real p, real *f, real *Kl)
+{ return pressure_core(9, 0, kernel_rule_of(ELEM_M3D9, 0), X, u, p, f, Kl); }
+
+int pressure_force_elem_valid(int type, const real *X, const real *u, real p, real *f, real *Kl)
+{
+  switch (type) {
+  case ELEM_M3D3: return pressure_t3(X, u, p, f, Kl);
+  case ELEM_M3D4: return pressure_q4(X, u, p, f, Kl);
+  case ELEM_M3D9: return pressure_q9(X, u, p, f, Kl);
+  default: return KERN_INVERTED;
+  }
 }

@@ -206,7 +206,8 @@ static int membrane_elem(const elem_block *b, const real *geo, lidx i, const rea
   *scale = sumsq(Fe, nd);
   if (p != 0.0) {
     real fp[KERN_MAX_DOF], Kl[KERN_MAX_DOF * KERN_MAX_DOF];
-    int sp = pressure_force_elem(b->type, Xe, ue, p, fp, Ke ? Kl : NULL);
+    int sp = geo ? pressure_force_elem_valid(b->type, Xe, ue, p, fp, Ke ? Kl : NULL)
+                 : pressure_force_elem(b->type, Xe, ue, p, fp, Ke ? Kl : NULL);
     if (sp > st) st = sp;
     *scale += sumsq(fp, nd);
     for (int k = 0; k < nd; k++) Fe[k] -= fp[k];

@@ -1,6 +1,7 @@
 /* t006_pressure_tangent: follower pressure load stiffness Kl = -df/du equals the central finite
  * difference of f on curved (non-flat), distorted, deformed T3/Q4/Q9 patches; Kl is not
- * symmetric; f is linear in p; the force on a flat element is -p A n (sign by node order). */
+ * symmetric; f is linear in p; the force on a flat element is -p A n (sign by node order);
+ * pressure_force_elem_valid (the solver's path, no reference check) gives the same bits. */
 #include "kernel_test.h"
 
 int main(void)
@@ -22,6 +23,14 @@ int main(void)
       up[q] = u[q] + h; pressure_force_elem(type, X, up, p, fp, NULL);
       up[q] = u[q] - h; pressure_force_elem(type, X, up, p, fm, NULL);
       for (int r = 0; r < nd; r++) Kfd[r * nd + q] = -(fp[r] - fm[r]) / (2 * h);
+    }
+    {
+      real fv[27], Kv[729];
+      EXPECT(pressure_force_elem_valid(type, X, u, p, fv, Kv) == KERN_OK, "%s: _valid rc", kernel_name(type));
+      EXPECT(memcmp(f, fv, sizeof(real) * (size_t)nd) == 0 && memcmp(Kl, Kv, sizeof(real) * (size_t)(nd * nd)) == 0,
+             "%s: _valid gives other bits", kernel_name(type));
+      pressure_force_elem_valid(type, X, u, p, fv, NULL);
+      EXPECT(memcmp(f, fv, sizeof(real) * (size_t)nd) == 0, "%s: _valid force-only gives other bits", kernel_name(type));
     }
     const real err = diffnorm(nd * nd, Kl, Kfd) / norm(nd * nd, Kl);
     EXPECT(err < 1e-6, "%s: |Kl - Kfd|/|Kl| = %.3e", kernel_name(type), err);

@@ -108,6 +108,10 @@ static void k_pressure_f(int e, int type, int wr)
 { (void)wr; pressure_force_elem(type, Xb[e], ub[e], 23.94, r_, NULL); sink += r_[0]; }
 static void k_pressure_fk(int e, int type, int wr)
 { (void)wr; pressure_force_elem(type, Xb[e], ub[e], 23.94, r_, K_); sink += r_[0] + K_[5]; }
+static void k_pressure_fv(int e, int type, int wr)
+{ (void)wr; pressure_force_elem_valid(type, Xb[e], ub[e], 23.94, r_, NULL); sink += r_[0]; }
+static void k_pressure_fkv(int e, int type, int wr)
+{ (void)wr; pressure_force_elem_valid(type, Xb[e], ub[e], 23.94, r_, K_); sink += r_[0] + K_[5]; }
 static void k_cable_f(int e, int type, int wr)
 {
   (void)type; cable_sec sec = {2.068e8, 4.65e-5, 900, wr};
@@ -188,6 +192,8 @@ int main(int argc, char **argv)
     {"M3D3 pressure force+Kl", ELEM_M3D3, k_pressure_fk, 0, 0, "pressure+stiffness"},
     {"M3D4 pressure force", ELEM_M3D4, k_pressure_f, 0, 0, "pressure"},
     {"M3D4 pressure force+Kl", ELEM_M3D4, k_pressure_fk, 0, 0, "pressure+stiffness"},
+    {"M3D4 pressure force (valid)", ELEM_M3D4, k_pressure_fv, 0, 0, "pressure_valid"},
+    {"M3D4 pressure force+Kl (valid)", ELEM_M3D4, k_pressure_fkv, 0, 0, "pressure+stiffness_valid"},
     {"M3D9 pressure force", ELEM_M3D9, k_pressure_f, 0, 0, "pressure"},
     {"M3D9 pressure force+Kl", ELEM_M3D9, k_pressure_fk, 0, 0, "pressure+stiffness"},
     {"M3D4 lumped mass", ELEM_M3D4, k_mass_lumped, 0, 0, "mass"},
