@@ -39,7 +39,9 @@ int ebe_create(decomp *d, ebe_ctx **out)
     if (b->type == ELEM_MASS) continue;  /* payloads: nodal mass only, no element matrix */
     /* the reference frame at each Gauss point, once (its square roots and divisions): an
      * M3D4 with wrinkling 417 -> 259 ns force only, 998 -> 841 ns with the tangent
-     * (experiments/kernels bench), the airbag's membrane kernels 7.88 -> 6.68 s per rank */
+     * (experiments/kernels bench), the airbag's membrane kernels 7.88 -> 6.68 s per rank;
+     * with it the pressure skips its reference check (pressure_force_elem_valid: M3D4
+     * force 159 -> 79 ns, with the load stiffness 362 -> 298 ns; 6.68 -> 6.19 s) */
     const int gs = membrane_geom_size(b->type);
     if (gs > 0) {
       e->geo[bi] = ps_malloc(((size_t)b->nelem * gs + 1) * sizeof(real));
