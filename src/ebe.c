@@ -6,6 +6,7 @@
 #include "ebe.h"
 #include "error.h"
 #include "timing.h"
+#include "lbsr.h"
 
 #include <math.h>
 #include <omp.h>
@@ -71,6 +72,26 @@ void ebe_set_capture(ebe_ctx *e, int what)
     if (e->corner9) memset(e->corner9, 0, (size_t)(9 * e->d->nslot) * sizeof(real));
   }
   e->capture = what;
+}
+
+int ebe_set_scatter(ebe_ctx *e, lbsr *A)
+{
+  if (A && e->nthreads != 1) A = NULL;
+  if (A != e->scatter) e->captured = 0;
+  e->scatter = A;
+  return A != NULL;
+}
+
+/* The same from the kernel's row-major Kt times wK (the scatter path): the same values */
+static void diag_of_rowmajor(const real *Kt, real wK, int nnode, int what, real *o)
+{
+  const int nd = 3 * nnode;
+  for (int a = 0; a < nnode; a++)
+    for (int r = 0; r < 3; r++) {
+      if (what == EBE_CAPTURE_BLOCKS)
+        for (int c = 0; c < 3; c++) o[9 * a + 3 * r + c] = Kt[(3 * a + r) * nd + 3 * a + c] * wK;
+      else o[3 * a + r] = Kt[(3 * a + r) * nd + 3 * a + r] * wK;
+    }
 }
 
 /* The stored K_e's (panel layout) node diagonal (3 per node) or 3x3 node-diagonal blocks
@@ -274,7 +295,9 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
 {
   decomp *d = e->d;
   int worst = KERN_OK;
+  lbsr *sc = want_K ? e->scatter : NULL;
   for (int t = 0; t < e->nthreads; t++) e->thread_cpu[t] = 0;
+  if (sc) lbsr_zero(sc);   /* summed in the kernels' phases below */
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
     real *corner = matrix_corners(e, b);   /* payloads: nodal mass only, no element force */
@@ -304,7 +327,10 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
-        if (Ke) {
+        if (Ke && sc) {   /* one thread (ebe_set_scatter): element order = each row's slot order */
+          lbsr_add_elem(sc, b, i, Kt, wK);
+          if (cap) diag_of_rowmajor(Kt, wK, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
+        } else if (Ke) {
           real *Ks = b->K + (size_t)i * nd * nd;
           EBE_TYPED(b->nnode, store_panels(nn_, Kt, wK, Ks))
           if (cap) diag_of(Ks, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);

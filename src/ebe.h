@@ -33,6 +33,7 @@ typedef struct {
                            * NULL where some element's reference is degenerate (then from X each time) */
   int nthreads;
   double *thread_cpu;     /* per-thread CPU seconds in the element phase */
+  struct lbsr_s *scatter; /* ebe_set_scatter: the pass sums K_e into this instead of storing it */
 } ebe_ctx;
 
 enum { EBE_CAPTURE_DIAG = 1, EBE_CAPTURE_BLOCKS = 2 };
@@ -53,6 +54,11 @@ int ebe_create(decomp *d, ebe_ctx **e);
  * 3x3 node-diagonal blocks (EBE_CAPTURE_BLOCKS) while K_e is in cache; ebe_diag and
  * ebe_diag_blocks then gather those instead of reading every K_e again (0: off). */
 void ebe_set_capture(ebe_ctx *e, int what);
+/* With A (lbsr.h) the passes with matrices sum each K_e into A while it is in cache
+ * (lbsr_add_elem) instead of storing it (elem_block.K then stays as it was: nothing may read
+ * it — not ebe_apply, amg or the coarse space); NULL: store them. Only with one thread
+ * (e->nthreads == 1; returns 0 and leaves it off otherwise). */
+int ebe_set_scatter(ebe_ctx *e, struct lbsr_s *A);
 void ebe_destroy(ebe_ctx **e);
 
 /* Replace the element loads by those of step s of model m (collective-free). */

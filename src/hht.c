@@ -60,6 +60,7 @@ typedef struct {
   amg *amg;                    /* assembled K_eff + BoomerAMG (precond amg), NULL otherwise */
   coarse *cs;                  /* coarse space (precond twolevel), NULL otherwise */
   lbsr *lb;                    /* the element matrices summed per rank (product assembled), NULL if no step uses it */
+  int scatter;                 /* this step's element pass sums into lb itself (ebe_set_scatter) */
   int cs_stale;                /* the coarse space must be rebuilt before the next solve */
   int cs_ref_its;              /* GMRES iterations of the first solve after its last set-up (-1: none yet) */
   int cs_every, cs_mult;       /* PARASOL_COARSE_REBUILD=every; PARASOL_COARSE_CYCLE=mult */
@@ -319,6 +320,12 @@ static void step_setup(run_ctx *rc, int s)
   rc->cs_stale = 1;   /* the fixed dofs may have changed: a new basis */
   ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_TWOLEVEL ? EBE_CAPTURE_BLOCKS
                          : rc->so.precond == PRECOND_JACOBI ? EBE_CAPTURE_DIAG : 0);
+  /* the assembled product with a preconditioner that reads only the captured diagonals: with
+   * one thread the element pass sums K_e into the local blocks itself (no stored K_e, no
+   * second pass over them: the airbag's element phase and assembly 7.1 -> 6.7 s per rank,
+   * the same bits; docs/SOLVER.md) */
+  rc->scatter = ebe_set_scatter(rc->e, rc->so.product == PRODUCT_ASSEMBLED && rc->lb &&
+                                (rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_JACOBI) ? rc->lb : NULL);
 }
 
 /* ---------- one Newton solve for the increment t0 -> t0+dt ---------- */
@@ -352,6 +359,7 @@ static int residual(run_ctx *rc, int want_K)
   comm_globalize(rc->t, rc->F, 3);
   timing_stop(PH_MAT_GATHER);
   timing_count(CNT_ELEM_EVALS, rc->d->nelem);
+  if (want_K) timing_count(CNT_MATRIX_PASSES, 1);
   if (rc->dynamic)
     hht_residual(&rc->hp, rc->n, rc->F, rc->Pn, rc->M, rc->C, rc->a1, rc->v1, rc->v0, rc->Q0, rc->fixed, rc->G);
   else
@@ -464,7 +472,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
     }
     const int use_amg = rc->so.precond == PRECOND_AMG;
     if (kept) timing_count(CNT_KEPT, 1);
-    if (rc->so.product == PRODUCT_ASSEMBLED && !kept) {
+    if (rc->so.product == PRODUCT_ASSEMBLED && !kept && !rc->scatter) {
       timing_start(PH_MATRICES);
       timing_start(PH_MAT_ASSEMBLE);
       lbsr_assemble(rc->lb, rc->d);

@@ -125,6 +125,35 @@ void lbsr_assemble(lbsr *A, const decomp *d)
   }
 }
 
+void lbsr_zero(lbsr *A)
+{
+  memset(A->val, 0, (size_t)LBSR_BS * (size_t)A->nblk * sizeof(real));
+}
+
+static inline __attribute__((always_inline)) void add_elem(const int nnode, lbsr *A, const elem_block *b,
+                                                          lidx i, const real *Kt, real w)
+{
+  const int nd = 3 * nnode;
+  real *val = A->val;
+  for (int a = 0; a < nnode; a++) {
+    const lidx *pos = A->pos + A->spos[b->slot0 + i * nnode + a];
+    for (int c = 0; c < nnode; c++)
+      for (int r = 0; r < 3; r++)
+        for (int q = 0; q < 3; q++) val[lbsr_at(pos[c], r, q)] += Kt[(3 * a + r) * nd + 3 * c + q] * w;
+  }
+}
+
+void lbsr_add_elem(lbsr *A, const elem_block *b, lidx i, const real *Kt, real w)
+{
+  switch (b->nnode) {
+    case 2: add_elem(2, A, b, i, Kt, w); break;
+    case 3: add_elem(3, A, b, i, Kt, w); break;
+    case 4: add_elem(4, A, b, i, Kt, w); break;
+    case 9: add_elem(9, A, b, i, Kt, w); break;
+    default: add_elem(b->nnode, A, b, i, Kt, w); break;
+  }
+}
+
 /* An AVX2 clone beside the baseline one (PS_CLONES, kernel.h): one block column is one
  * 4-wide vector (an unaligned load; its fourth lane, the next value in val, is summed into
  * s[3] and dropped), the same operations in the same order per row (s_r += (B_r0 x0 +

@@ -17,7 +17,7 @@
 
 #include "decomp.h"
 
-typedef struct {
+typedef struct lbsr_s {
   lidx nrow;        /* local nodes */
   lidx nblk;        /* stored 3x3 blocks */
   lidx *ptr;        /* nrow+1: row -> its blocks */
@@ -40,6 +40,12 @@ int lbsr_create(const decomp *d, lbsr **out);
 void lbsr_destroy(lbsr **A);
 /* A = sum_e K_e from the stored element matrices (elem_block.K, panel layout). */
 void lbsr_assemble(lbsr *A, const decomp *d);
+/* The same sums from the element pass itself, while each K_e is in cache: lbsr_zero, then
+ * lbsr_add_elem for every element in block and element order with its row-major K (as the
+ * kernels write it) times w. One thread only: that order is every row's slot order, so
+ * the sums and bits are lbsr_assemble's (ebe_set_scatter). */
+void lbsr_zero(lbsr *A);
+void lbsr_add_elem(lbsr *A, const elem_block *b, lidx i, const real *Kt, real w);
 /* y = A x (element mode, 3 values per local node). */
 void lbsr_apply(const lbsr *A, const real *x, real *y);
 

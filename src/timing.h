@@ -46,6 +46,7 @@ typedef enum {
   CNT_COARSE_SETUPS,   /* two-level coarse space set-ups */
   CNT_DAMPED,          /* Newton solves with the Levenberg-Marquardt inertia weight (GLOBALIZATION=LM) */
   CNT_KEPT,            /* Newton solves with the element matrices of an earlier iterate (TANGENT=KEPT) */
+  CNT_MATRIX_PASSES,   /* element passes that computed the element matrices (the others: forces only) */
   CNT_COUNT
 } count_id;
 

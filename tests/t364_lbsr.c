@@ -7,7 +7,8 @@
  * Also: each rank's block count is the number of distinct (node, node) pairs its elements
  * couple (counted here by brute force); a second assembly after a new element pass holds
  * the new matrices (values refreshed, not accumulated); the product has the same bits on 1
- * and 2 threads. */
+ * and 2 threads; the element pass that sums into the blocks itself (ebe_set_scatter, one
+ * thread) gives lbsr_assemble's bits, and is refused with more threads. */
 #include "amg_test.h"
 #include "../src/lbsr.h"
 
@@ -167,6 +168,23 @@ int main(int argc, char **argv)
   if (ebe_force_for_elems(e, u, v, 0.9, 0.0, 1, F) != KERN_OK) FAIL("element pass");
   lbsr_assemble(A, d);
   compare("re-assembly", comm, d, e, A, nranks);
+  {
+    lbsr *B;
+    if (lbsr_create(d, &B)) FAIL("lbsr_create: %s", ps_errmsg());
+    const int th = omp_get_max_threads(), nt = e->nthreads;
+    omp_set_num_threads(1);
+    e->nthreads = 1;
+    if (!ebe_set_scatter(e, B)) FAIL("the scatter path refused with one thread");
+    if (ebe_force_for_elems(e, u, v, 0.9, 0.0, 1, F) != KERN_OK) FAIL("element pass");
+    if (memcmp(A->val, B->val, (size_t)LBSR_BS * (size_t)A->nblk * sizeof(real)))
+      FAIL("rank %d: the element pass's own sums differ from lbsr_assemble's", rank);
+    ebe_set_scatter(e, NULL);
+    e->nthreads = nt;
+    omp_set_num_threads(th);
+    if (nt > 1 && ebe_set_scatter(e, B)) FAIL("the scatter path accepted with %d threads", nt);
+    ebe_set_scatter(e, NULL);
+    lbsr_destroy(&B);
+  }
 
   lbsr_destroy(&A);
   if (A) FAIL("lbsr_destroy did not null the handle");

@@ -3,8 +3,10 @@
 # change the work, not the answer. A 16x16 airbag (gen airbag --n 16 --steps 150: inflation
 # from flat, then the settled bag) on 2 ranks, TANGENT=KEPT against TANGENT=FRESH:
 #   - KEPT solves some corrections with kept matrices (kept_solves > 0), FRESH none;
-#   - every solve assembles the local blocks unless it is a kept one: calls of the assembly
-#     phase + kept_solves = GMRES solves (so a kept solve really skips the matrices);
+#   - a kept solve really skips the matrices: every other solve follows an element pass with
+#     matrices (matrix_passes + kept_solves >= GMRES solves), and KEPT makes fewer such passes
+#     than FRESH (measured 359 against 433: the paths differ by a few Newton iterations, the
+#     kept solves are 80);
 #   - the centre histories agree to 1e-8 of their largest value at NEWTON TOL 1e-6
 #     (measured 4.8e-11: the kept solves only happen where the residual is already inside
 #     the tolerance or a settled increment's predictor is within 10 tolerances);
@@ -30,11 +32,13 @@ done
 k=$(count "$dir/KEPT.json" kept_solves); [ -n "$k" ] && [ "$k" -gt 0 ] || err "KEPT: kept_solves '$k', want > 0"
 n=$(count "$dir/FRESH.json" kept_solves); [ "$n" = 0 ] || err "FRESH: kept_solves '$n', want 0"
 for t in KEPT FRESH; do
-  a=$(calls "$dir/$t.json" "assembly (local blocks, AMG CSR)")
+  mp=$(count "$dir/$t.json" matrix_passes)
   g=$(calls "$dir/$t.json" "GMRES solver")
   kk=$(count "$dir/$t.json" kept_solves)
-  [ -n "$a" ] && [ -n "$g" ] && [ $((a + kk)) -eq "$g" ] || err "$t: assemblies $a + kept $kk != solves $g"
+  [ -n "$mp" ] && [ -n "$g" ] && [ $((mp + kk)) -ge "$g" ] || err "$t: matrix passes $mp + kept $kk < solves $g"
 done
+mk=$(count "$dir/KEPT.json" matrix_passes); mf=$(count "$dir/FRESH.json" matrix_passes)
+[ -n "$mk" ] && [ -n "$mf" ] && [ "$mk" -lt "$mf" ] || err "matrix passes: KEPT $mk, FRESH $mf; want fewer with KEPT"
 . tests/hist_cmp.sh
 r=$(cmp_hist "$dir/o-KEPT/history-CENTER.csv" "$dir/o-FRESH/history-CENTER.csv" 1e-8) || err "airbag KEPT and FRESH differ: $r"
 hk=$(ls "$dir"/h-KEPT/history-*.csv 2>/dev/null | head -1)
