@@ -318,6 +318,7 @@ static void step_setup(run_ctx *rc, int s)
   rc->so = solver_step_opts(m, s, rc->o);
   /* the element pass stores what the preconditioner needs while K_e is in cache */
   rc->cs_stale = 1;   /* the fixed dofs may have changed: a new basis */
+  rc->kept_ok = 0;    /* and the loads and matrices: no kept ones across a step boundary */
   ebe_set_capture(rc->e, rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_TWOLEVEL ? EBE_CAPTURE_BLOCKS
                          : rc->so.precond == PRECOND_JACOBI ? EBE_CAPTURE_DIAG : 0);
   /* the assembled product with a preconditioner that reads only the captured diagonals: with
@@ -793,7 +794,6 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   for (int s = s0; s < m->nstep && !err; s++) {
     const step *st = &m->steps[s];
     step_setup(rc, s);
-    rc->kept_ok = 0;
     rc->dynamic = st->kind == STEP_DYNAMIC;
     rc->alpha = rc->dynamic ? st->alpha : 0.0;
     int ofreq = st->output_freq ? st->output_freq : m->output_freq;
