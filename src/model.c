@@ -177,9 +177,13 @@ solver_opts model_solver_opts(const model *m, int s)
    * 43.2 s against 48.0 s on 2 ranks with EW; docs/EXPERIMENTS.md §7).
    * LM step control: no cut-back left on the airbag (3 with the halvings alone), 28.9 s
    * against 31.8 s on 2 ranks, 45.6 s against 80.0 s for its first 150 steps on 1 rank
-   * (docs/THEORY.md). */
+   * (docs/THEORY.md).
+   * Fresh matrices at every Newton iteration: the kept ones (TANGENT=KEPT) make the airbag
+   * 7 % faster but G12's transient took more cut-backs with them on 1, 2 and 3 ranks (4/12/11
+   * against 1/3/8, 40 steps): like EW, decks and runs ask for it (--tangent kept; the demo
+   * does; docs/THEORY.md). */
   const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED, PREDICT_NEWMARK,
-                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_KEPT};
+                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# t422_tangent: Newton's matrices kept near convergence (*SOLVER, TANGENT=KEPT, the default)
+# t422_tangent: Newton's matrices kept near convergence (*SOLVER, TANGENT=KEPT; FRESH is the default)
 # change the work, not the answer. A 16x16 airbag (gen airbag --n 16 --steps 150: inflation
 # from flat, then the settled bag) on 2 ranks, TANGENT=KEPT against TANGENT=FRESH:
 #   - KEPT solves some corrections with kept matrices (kept_solves > 0), FRESH none;
@@ -10,7 +10,8 @@
 #   - the centre histories agree to 1e-8 of their largest value at NEWTON TOL 1e-6
 #     (measured 4.8e-11: the kept solves only happen where the residual is already inside
 #     the tolerance or a settled increment's predictor is within 10 tolerances);
-#   - the static Hencky disc gives the same centre deflection with both to 1e-8.
+#   - the static Hencky disc gives the same centre deflection with both to 1e-8, and a deck
+#     that does not ask (the default) keeps none (kept_solves 0; KEPT keeps some there).
 PARASOL=${PARASOL:-build/parasol}
 dir=$(mktemp -d) || exit 1
 trap 'rm -rf "$dir"' EXIT
@@ -29,6 +30,12 @@ for t in KEPT FRESH; do
   awk -v t=$t '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, TANGENT=" t }' "$dir/h.inp" > "$dir/h-$t.inp"
   timeout 60 "$PARASOL" run "$dir/h-$t.inp" --out "$dir/h-$t" --quiet > "$dir/h-$t.log" 2>&1 || err "hencky $t run failed"
 done
+timeout 60 "$PARASOL" run "$dir/h.inp" --out "$dir/h-default" --quiet --timing-json "$dir/hd.json" > "$dir/hd.log" 2>&1 ||
+  err "hencky default run failed"
+n=$(count "$dir/hd.json" kept_solves); [ "$n" = 0 ] || err "default (no TANGENT=): kept_solves '$n', want 0"
+timeout 60 "$PARASOL" run "$dir/h.inp" --out "$dir/h-cli" --quiet --tangent kept --timing-json "$dir/hk.json" > "$dir/hk.log" 2>&1 ||
+  err "hencky --tangent kept run failed"
+n=$(count "$dir/hk.json" kept_solves); [ -n "$n" ] && [ "$n" -gt 0 ] || err "hencky --tangent kept: kept_solves '$n', want > 0"
 k=$(count "$dir/KEPT.json" kept_solves); [ -n "$k" ] && [ "$k" -gt 0 ] || err "KEPT: kept_solves '$k', want > 0"
 n=$(count "$dir/FRESH.json" kept_solves); [ "$n" = 0 ] || err "FRESH: kept_solves '$n', want 0"
 for t in KEPT FRESH; do

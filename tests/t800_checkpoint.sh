@@ -1,6 +1,9 @@
 # t800_checkpoint: a run killed with SIGKILL and restarted from its checkpoint ends bitwise
 # equal (histories, frames, pvd) to the uninterrupted run with the same ranks and
-# checkpoint settings, serial and on 2 ranks; only the last two checkpoints are kept; a
+# checkpoint settings, serial and on 2 ranks, and on 2 ranks with Newton's matrices kept
+# (--tangent kept) across a checkpoint of the settled bag (increment 180 of 200, where
+# nearly every increment solves with kept matrices: a checkpoint forgets them, the
+# continuing run too, so both go on alike); only the last two checkpoints are kept; a
 # checkpoint from another deck or another rank count is refused with a clear message.
 . tests/lib.sh
 "$PARASOL" gen airbag --n 8 --steps 24 --print 1 --output-frequency 4 > "$T/bag.inp" || fail "gen"
@@ -18,6 +21,15 @@ for np in 1 2; do
   rows=$(($(wc -l < "$T/full$np/history-CENTER.csv") - 1))
   [ "$rows" -eq 48 ] || fail "np=$np: $rows history rows, expected 24 increments x 2 nodes"
 done
+# kept matrices across a checkpoint of the settled bag
+"$PARASOL" gen airbag --n 8 --steps 200 --print 1 > "$T/long.inp" || fail "gen long"
+run="mpirun --oversubscribe -np 2 $PARASOL run $T/long.inp --quiet --checkpoint-every 20 --tangent kept"
+$run --out "$T/kfull" --timing-json "$T/kept.json" || fail "kept: uninterrupted run"
+PARASOL_KILL_AFTER=185 $run --out "$T/kcut" 2>/dev/null && fail "kept: the killed run exited 0"
+$run --out "$T/kcut" --restart "$T/kcut/checkpoint-00000180.bin" || fail "kept: restart"
+cmp "$T/kfull/history-CENTER.csv" "$T/kcut/history-CENTER.csv" || fail "kept: histories differ after the restart"
+k=$(sed -n 's/.*"kept_solves": *\([0-9]*\).*/\1/p' "$T/kept.json")
+[ -n "$k" ] && [ "$k" -gt 0 ] || fail "--tangent kept: kept_solves '$k', want > 0 (else the case tests nothing)"
 # refusals
 mpirun --oversubscribe -np 2 "$PARASOL" run "$T/bag.inp" --quiet --out "$T/x" --restart "$T/cut1/checkpoint-00000020.bin" 2> "$T/err" \
   && fail "a 1-rank checkpoint was accepted by 2 ranks"

@@ -8,6 +8,7 @@
 #
 # Environment: SCENES ("airbag g12"), AIRBAG_ARGS ("" = the scene defaults: n 50, 500 steps),
 # G12_ARGS ("--steps 10"), PRECONDS ("jacobi bjacobi amg"), RANKS ("1 2"), FORCING ("ew"),
+# TANGENT ("kept": Newton's matrices kept near convergence, as the seventh session measured),
 # PARASOL_COMMIT (the commit the binary was built from, for the rows), LIMIT (seconds of wall
 # per run, default 0 = none; a run cut by it is a row with
 # status "timeout" and no figures), PARASOL (binary), OUT (results directory).
@@ -24,6 +25,7 @@ G12_ARGS=${G12_ARGS:---steps 10}
 PRECONDS=${PRECONDS:-jacobi bjacobi amg}
 RANKS=${RANKS:-1 2}
 FORCING=${FORCING:-ew}
+TANGENT=${TANGENT:-kept}
 LIMIT=${LIMIT:-0}
 OUT=${OUT:-$root/experiments/solver/results}
 mkdir -p "$OUT"
@@ -50,7 +52,7 @@ for scene in $SCENES; do
       # the command itself under timeout (not a shell around it, which would leave it running)
       if [ "$p" = 1 ]; then set -- "$PARASOL"; else set -- mpirun --oversubscribe -np "$p" "$PARASOL"; fi
       # shellcheck disable=SC2086
-      OMP_NUM_THREADS=1 $lim "$@" run "$tmp/$scene.inp" --threads 1 --precond "$pc" --forcing "$FORCING" \
+      OMP_NUM_THREADS=1 $lim "$@" run "$tmp/$scene.inp" --threads 1 --precond "$pc" --forcing "$FORCING" --tangent "$TANGENT" \
         --out "$tmp/o" --quiet --timing-json "$js" > "$tmp/run.log" 2>&1 || rc=$?
       # timeout exits 124 (137 after its -k kill); a run that fails writes no timing JSON
       case $rc in 0) status=ok ;; 124|137) status=timeout ;; *) status=failed ;; esac
