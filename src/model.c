@@ -179,9 +179,11 @@ solver_opts model_solver_opts(const model *m, int s)
    * against 31.8 s on 2 ranks, 45.6 s against 80.0 s for its first 150 steps on 1 rank
    * (docs/THEORY.md).
    * Fresh matrices at every Newton iteration: the kept ones (TANGENT=KEPT) make the airbag
-   * 7 % faster but G12's transient took more cut-backs with them on 1, 2 and 3 ranks (4/12/11
-   * against 1/3/8, 40 steps): like EW, decks and runs ask for it (--tangent kept; the demo
-   * does; docs/THEORY.md). */
+   * 7 % faster, but a correction from an older, possibly stiffer tangent (cables that went
+   * slack) weakens what the correction test measures, and G12's transient took more
+   * cut-backs with them on 1, 2 and 3 ranks (4/12/11 against 1/3/8, 40 steps — inside
+   * FRESH's own spread, 3 to 27 with NEWTON TOL 0.9e-6 to 1.1e-6): like EW, decks and runs
+   * ask for it (--tangent kept; the demo does; docs/THEORY.md). */
   const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED, PREDICT_NEWMARK,
                            PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
