@@ -217,13 +217,13 @@ static real sumsq(const real *x, int n)
   return s;
 }
 
+/* geo: element i's reference geometry (ebe_ctx.geo), NULL to compute it from X */
 static int membrane_elem(const elem_block *b, const real *geo, lidx i, const real *ue, real p, real wK,
                          real *Fe, real *Ke, real *scale)
 {
   const real *Xe = b->X + (size_t)i * b->ndof;
   unsigned char *ws = b->wstate ? b->wstate + (size_t)i * b->ngp : NULL;
-  int st = geo ? membrane_force_elem_geo(b->type, geo + (size_t)i * membrane_geom_size(b->type), ue, &b->ms,
-                                         b->sigma0[i], Fe, Ke, ws)
+  int st = geo ? membrane_force_elem_geo(b->type, geo, ue, &b->ms, b->sigma0[i], Fe, Ke, ws)
                : membrane_force_elem(b->type, Xe, ue, &b->ms, b->sigma0[i], Fe, Ke, ws);
   int nd = b->ndof;
   *scale = sumsq(Fe, nd);
@@ -307,6 +307,8 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
     real *fs = e->fscale[bi];
     const int nd = b->ndof, cap = want_K ? e->capture : 0;
+    const real *geo = e->geo[bi];
+    const size_t gs = (size_t)membrane_geom_size(b->type);
     real *cap9 = cap ? e->corner9 + (size_t)(cap == EBE_CAPTURE_BLOCKS ? 9 : 3) * b->slot0 : NULL;
 #pragma omp parallel reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
     {
@@ -323,7 +325,7 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
           if (c != 0.0) elem_local(b, i, v, ve);
           st = cable_elem(b, i, ue, ve, c, cv ? cv + 3 * i : NULL, wK, cvel, Fe, Ke, &fs[i]);
         } else {
-          st = membrane_elem(b, e->geo[bi], i, ue, pe ? pe[i] : 0.0, wK, Fe, Ke, &fs[i]);
+          st = membrane_elem(b, geo ? geo + (size_t)i * gs : NULL, i, ue, pe ? pe[i] : 0.0, wK, Fe, Ke, &fs[i]);
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
