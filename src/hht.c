@@ -433,8 +433,13 @@ static int newton(run_ctx *rc, real t1, real ramp)
     if (conv) return INC_OK;
     /* Backtracking: a Newton step that multiplied the residual (a flat membrane's first
      * step overshoots by orders of magnitude) is halved, up to 6 times, until the
-     * residual is below what it was; the element matrices come with each trial. */
-    if (k > 0 && rn > 2.0 * prev_rel * ref && backtracks < 6 && lazy == 0) {
+     * residual is below what it was. Also when this evaluation was the lazy, forces-only
+     * one (lazy == 1): until the seventh session a step from within 100 tol that blew the
+     * residual up 100x was taken as it was (G12's stalled increments); the trial is then
+     * decided afresh (lazy again if the last residual was small: forces only). Not on
+     * lazy == 2, the same iterate again with its matrices, already tested. */
+    if (k > 0 && rn > 2.0 * prev_rel * ref && backtracks < 6 && lazy != 2) {
+      lazy = 0;
       if (backtracks == 0 && rc->so.globalization == GLOB_LM && rc->dynamic) rc->lm_mu = fmax(1.0, 4.0 * rc->lm_mu);
       backtracks++;
       step_frac *= 0.5;
