@@ -211,10 +211,9 @@ int membrane_force_elem(int type, const real *X, const real *u, const membrane_s
                         real sigma0, real *r, real *K, unsigned char *wstate)
 {
   real geo[KERN_MAX_GP * (2 * KERN_MAX_NODES + 7)];
-  const int st = membrane_geom_elem(type, X, geo);
-  if (st == KERN_NONFINITE) return st;
-  if (st == KERN_INVERTED && !kernel_rule_of(type, 0)) return st;
-  /* an inverted reference: the evaluation says so (after the NaN check on u, as before) */
+  if (membrane_geom_elem(type, X, geo) == KERN_NONFINITE) return KERN_NONFINITE;
+  /* an inverted reference (detJ 0 in geo) or a type that is not a membrane: the evaluation
+   * says so, after the NaN check on u, as before */
   return membrane_force_elem_geo(type, geo, u, s, sigma0, r, K, wstate);
 }
 

@@ -82,28 +82,22 @@ int ebe_set_scatter(ebe_ctx *e, lbsr *A)
   return A != NULL;
 }
 
-/* The same from the kernel's row-major Kt times wK (the scatter path): the same values */
-static void diag_of_rowmajor(const real *Kt, real wK, int nnode, int what, real *o)
+/* A K_e's node diagonal (3 per node) or 3x3 node-diagonal blocks (9 per node, row-major):
+ * from a stored K_e (panel layout, rowmajor = 0; w unused) or from the kernel's row-major
+ * Kt times w (rowmajor = 1, the scatter path: the values store_panels would have stored) */
+static inline real k_entry(const real *K, int rowmajor, real w, int nd, int r, int c)
 {
-  const int nd = 3 * nnode;
-  for (int a = 0; a < nnode; a++)
-    for (int r = 0; r < 3; r++) {
-      if (what == EBE_CAPTURE_BLOCKS)
-        for (int c = 0; c < 3; c++) o[9 * a + 3 * r + c] = Kt[(3 * a + r) * nd + 3 * a + c] * wK;
-      else o[3 * a + r] = Kt[(3 * a + r) * nd + 3 * a + r] * wK;
-    }
+  return rowmajor ? K[r * nd + c] * w : K[ebe_kidx(nd, r, c)];
 }
 
-/* The stored K_e's (panel layout) node diagonal (3 per node) or 3x3 node-diagonal blocks
- * (9 per node, row-major) */
-static void diag_of(const real *Ke, int nnode, int what, real *o)
+static void diag_of(const real *K, int rowmajor, real w, int nnode, int what, real *o)
 {
   const int nd = 3 * nnode;
   for (int a = 0; a < nnode; a++)
     for (int r = 0; r < 3; r++) {
       if (what == EBE_CAPTURE_BLOCKS)
-        for (int c = 0; c < 3; c++) o[9 * a + 3 * r + c] = Ke[ebe_kidx(nd, 3 * a + r, 3 * a + c)];
-      else o[3 * a + r] = Ke[ebe_kidx(nd, 3 * a + r, 3 * a + r)];
+        for (int c = 0; c < 3; c++) o[9 * a + 3 * r + c] = k_entry(K, rowmajor, w, nd, 3 * a + r, 3 * a + c);
+      else o[3 * a + r] = k_entry(K, rowmajor, w, nd, 3 * a + r, 3 * a + r);
     }
 }
 
@@ -331,11 +325,11 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
         if (Ke && sc) {   /* one thread (ebe_set_scatter): element order = each row's slot order */
           lbsr_add_elem(sc, b, i, Kt, wK);
-          if (cap) diag_of_rowmajor(Kt, wK, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
+          if (cap) diag_of(Kt, 1, wK, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
         } else if (Ke) {
           real *Ks = b->K + (size_t)i * nd * nd;
           EBE_TYPED(b->nnode, store_panels(nn_, Kt, wK, Ks))
-          if (cap) diag_of(Ks, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
+          if (cap) diag_of(Ks, 0, 1.0, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
         }
       }
       e->thread_cpu[omp_get_thread_num()] += thread_cpu_now() - c0;
@@ -455,7 +449,7 @@ void ebe_diag(ebe_ctx *e, real *diag)
     if (!corner) continue;
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
-      diag_of(b->K + (size_t)i * nd * nd, b->nnode, EBE_CAPTURE_DIAG, corner + (size_t)i * nd);
+      diag_of(b->K + (size_t)i * nd * nd, 0, 1.0, b->nnode, EBE_CAPTURE_DIAG, corner + (size_t)i * nd);
   }
   gather_for_nodes(d, e->corner, diag);
 }
@@ -473,7 +467,7 @@ void ebe_diag_blocks(ebe_ctx *e, real *blk)
     if (b->type == ELEM_MASS) { memset(c9, 0, (size_t)(9 * b->nelem) * sizeof(real)); continue; }
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
-      diag_of(b->K + (size_t)i * nd * nd, b->nnode, EBE_CAPTURE_BLOCKS, c9 + 9 * (size_t)i * b->nnode);
+      diag_of(b->K + (size_t)i * nd * nd, 0, 1.0, b->nnode, EBE_CAPTURE_BLOCKS, c9 + 9 * (size_t)i * b->nnode);
   }
 #pragma omp parallel for schedule(static) if (d->nloc >= 4 * EBE_OMP_MIN)
   for (lidx n = 0; n < d->nloc; n++) {

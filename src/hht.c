@@ -60,7 +60,6 @@ typedef struct {
   amg *amg;                    /* assembled K_eff + BoomerAMG (precond amg), NULL otherwise */
   coarse *cs;                  /* coarse space (precond twolevel), NULL otherwise */
   lbsr *lb;                    /* the element matrices summed per rank (product assembled), NULL if no step uses it */
-  int scatter;                 /* this step's element pass sums into lb itself (ebe_set_scatter) */
   int cs_stale;                /* the coarse space must be rebuilt before the next solve */
   int cs_ref_its;              /* GMRES iterations of the first solve after its last set-up (-1: none yet) */
   int cs_every, cs_mult;       /* PARASOL_COARSE_REBUILD=every; PARASOL_COARSE_CYCLE=mult */
@@ -325,7 +324,7 @@ static void step_setup(run_ctx *rc, int s)
    * one thread the element pass sums K_e into the local blocks itself (no stored K_e, no
    * second pass over them: the airbag's element phase and assembly 7.1 -> 6.7 s per rank,
    * the same bits; docs/SOLVER.md) */
-  rc->scatter = ebe_set_scatter(rc->e, rc->so.product == PRODUCT_ASSEMBLED && rc->lb &&
+  ebe_set_scatter(rc->e, rc->so.product == PRODUCT_ASSEMBLED && rc->lb &&
                                 (rc->so.precond == PRECOND_BJACOBI || rc->so.precond == PRECOND_JACOBI) ? rc->lb : NULL);
 }
 
@@ -478,7 +477,8 @@ static int newton(run_ctx *rc, real t1, real ramp)
     }
     const int use_amg = rc->so.precond == PRECOND_AMG;
     if (kept) timing_count(CNT_KEPT, 1);
-    if (rc->so.product == PRODUCT_ASSEMBLED && !kept && !rc->scatter) {
+    /* with ebe_set_scatter on, the element pass has summed the blocks already */
+    if (rc->so.product == PRODUCT_ASSEMBLED && !kept && !rc->e->scatter) {
       timing_start(PH_MATRICES);
       timing_start(PH_MAT_ASSEMBLE);
       lbsr_assemble(rc->lb, rc->d);
