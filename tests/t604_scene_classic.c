@@ -98,6 +98,14 @@ int main(void)
   double s0 = td_data_num(&d, "INITIAL CONDITIONS", 1);
   T_CHECK(s0 > 0 && s0 < 1e-2 * 5000 * 0.8485 / (4 * 6e-4), "static prestress %g", s0);
   td_free(&d);
+  /* the heading comment states the deck's own values (it once printed the diagonal as nu
+   * and the side as p: one format buffer used twice in one fprintf) */
+  T_CHECK(td_gen(&d, "airbag-classic", ARGS("--diagonal", "2", "--thickness", "0.001", "--E", "7e8", "--nu", "0.35",
+                                            "--pressure", "1234", "--wrinkle", "0")) == 0, "%s", ps_errmsg());
+  T_CHECK(strstr(d.text, "** diagonal 2 m (side 1.414213562373095 m), t = 0.001 m, E = 700000000 Pa, nu = 0.35, "
+                         "p = 1234 Pa, wrinkling off.\n") != NULL,
+          "heading: %.200s", strstr(d.text, "** diagonal") ? strstr(d.text, "** diagonal") : "(none)");
+  td_free(&d);
   T_CHECK(td_gen(&d, "airbag-classic", 0, NULL) == 0, "%s", ps_errmsg());
   T_CHECK(td_keyword(&d, "DYNAMIC", 0) && td_keyword(&d, "DAMPING", 0) && !td_keyword(&d, "INITIAL CONDITIONS", 0),
           "dynamic relaxation default");

@@ -77,12 +77,12 @@ static int classic_write(const double *v, FILE *out)
   double s0 = v[K_PRESTRESS];
   if (isnan(s0)) s0 = st ? 1e-3 * p * L / (4 * t) : 0;
   const double inc = v[K_INC];
-  char b[4][32];
+  char b[6][32];
   fprintf(out, "*HEADING\nparasol gen airbag-classic: inflated square airbag benchmark, %s model, %dx%d M3D4 per sheet\n",
           quarter ? "quarter" : "full", m, m);
   fprintf(out, "** diagonal %s m (side %s m), t = %s m, E = %s Pa, nu = %s, p = %s Pa, wrinkling %s.\n",
           scene_fmt(b[0], v[K_DIAG]), scene_fmt(b[1], L), scene_fmt(b[2], t), scene_fmt(b[3], v[K_E]),
-          scene_fmt(b[0], v[K_NU]), scene_fmt(b[1], p), v[K_WRINKLE] > 0 ? "on" : "off");
+          scene_fmt(b[4], v[K_NU]), scene_fmt(b[5], p), v[K_WRINKLE] > 0 ? "on" : "off");
   fprintf(out, "** Reference: centre deflection 0.2167 m (10x10 quarter mesh, bilinear); nset CENTER is the\n"
                "** top sheet's centre node (u3 > 0). %lld elements, %lld nodes. Normals point into the bag.\n",
           (long long)ne, (long long)s.nnode);
