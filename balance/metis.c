@@ -60,17 +60,54 @@ int balance_metis(const model *m, int nparts, const balance_weights *w, int *par
   return metis_kway(m, nparts, 1, NULL, NULL, 30, NULL, NULL, part);
 }
 
+/* METIS's imbalance tolerances tried by `weighted` (ufactor, 1/1000 over the mean), and how
+ * much worse a candidate's predicted imbalance may be than the best one's and still win on
+ * cut edges (the refinement's own tolerance band is 5e-3). */
+static const idx_t weighted_ufactors[] = {10, 30, 50};
+#define WEIGHTED_IMB_SLACK 2e-3
+
 int balance_weighted(const model *m, int nparts, const balance_weights *w, int *part)
 {
-  idx_t *vwgt = ps_malloc((size_t)m->nelem * sizeof *vwgt), *xadj, *adjncy;
+  /* METIS under a tight tolerance, then the cost refinement (refine.c) for what coarse
+   * elements leave at high part counts. Which tolerance gives the better partition after
+   * the refinement depends on the deck and P (a tight one can leave METIS cutting 2-3x the
+   * edges it needs; eighth session, t110), so every candidate is refined and the one with
+   * the lowest predicted imbalance wins, fewer cut edges deciding between candidates within
+   * WEIGHTED_IMB_SLACK of it. Deterministic: fixed seed, fixed order. */
+  enum { NU = sizeof weighted_ufactors / sizeof weighted_ufactors[0] };
+  idx_t *vwgt = ps_malloc((size_t)m->nelem * sizeof *vwgt);
   balance_vertex_weights(m, w, vwgt);
-  /* Tight tolerance (1.01); what coarse elements leave at high part counts the greedy
-   * refinement below takes off. */
-  int s = metis_kway(m, nparts, 1, vwgt, NULL, 10, &xadj, &adjncy, part);
-  free(vwgt);
-  CALL(s);
-  balance_refine(m, w, xadj, adjncy, nparts, part);
-  free(xadj); free(adjncy);
+  int *cand = ps_malloc((size_t)NU * (size_t)m->nelem * sizeof *cand);
+  double *cost = ps_malloc((size_t)nparts * sizeof *cost), imb[NU];
+  long long cut[NU];
+  for (int u = 0; u < NU; u++) {
+    int *pu = cand + (size_t)u * (size_t)m->nelem;
+    idx_t *xadj, *adjncy;
+    int s = metis_kway(m, nparts, 1, vwgt, NULL, weighted_ufactors[u], &xadj, &adjncy, pu);
+    if (s) { free(vwgt); free(cand); free(cost); return s; }
+    balance_refine(m, w, xadj, adjncy, nparts, pu);
+    /* score: predicted max/avg cost, dual-graph edges cut */
+    double tot = 0, mx = 0;
+    memset(cost, 0, (size_t)nparts * sizeof *cost);
+    for (gidx e = 0; e < m->nelem; e++) {
+      const double c = balance_elem_cost(m, w, e);
+      cost[pu[e]] += c;
+      tot += c;
+    }
+    for (int r = 0; r < nparts; r++) mx = cost[r] > mx ? cost[r] : mx;
+    imb[u] = tot > 0 ? mx * nparts / tot : 1.0;
+    cut[u] = 0;
+    for (gidx e = 0; e < m->nelem; e++)
+      for (idx_t j = xadj[e]; j < xadj[e + 1]; j++) cut[u] += pu[adjncy[j]] != pu[e];
+    free(xadj); free(adjncy);
+  }
+  double lo = imb[0];
+  for (int u = 1; u < NU; u++) lo = imb[u] < lo ? imb[u] : lo;
+  int best = -1;
+  for (int u = 0; u < NU; u++)
+    if (imb[u] <= lo + WEIGHTED_IMB_SLACK && (best < 0 || cut[u] < cut[best])) best = u;
+  memcpy(part, cand + (size_t)best * (size_t)m->nelem, (size_t)m->nelem * sizeof *part);
+  free(vwgt); free(cand); free(cost);
   return 0;
 }
 

@@ -6,9 +6,11 @@
  * with 18 Q9 beside parts of 16 Q9 + 230 cables) and a coarser table; also on the G12 scene
  * itself (`parasol gen g12`). Decks: 17 x 128 Q9 (the G12 counts, 64 lines of 8 cables),
  * 3 x 128 Q9, 5 x 128 Q4; the refinement before commit 6644d84 failed them (1.058, -, 1.197 at
- * 128 parts; G12 1.052). The answer is the same twice, and the edge cut stays within 3.5 times
- * unit-weight METIS's (worst seen 2.9: 5 Q4 per part at 8 parts, where the refinement buys
- * 1.010 -> 1.005). T110_VERBOSE=1 prints the table. */
+ * 128 parts; G12 1.052). The answer is the same twice, and the edge cut stays within 2.5 times
+ * unit-weight METIS's: since the eighth session `weighted` refines the partitions of three
+ * METIS tolerances and keeps the best (worst 2.02, geometric mean over the table 0.99),
+ * where one tight tolerance reached 2.92 (5 Q4 per part at 8 parts) and 2.12 (q9x17 at 32).
+ * T110_VERBOSE=1 prints the table. */
 #include "t100_synth.h"
 #include "../src/deck.h"
 #include "../src/scenes/scenes.h"
@@ -42,7 +44,7 @@ static void check_deck(const model *m, const char *deck, const balance_weights *
                    "(bound %.4f; heaviest part %d: %lld M3D9 %lld M3D4 %lld T3D2)", deck, names[k],
                    w->source, P, q.cost_imbalance, bound, q.max_rank, q.max_counts[ELEM_M3D9],
                    q.max_counts[ELEM_M3D4], q.max_counts[ELEM_T3D2]);
-      SYNTH_ASSERT(q.edge_cut <= 3.5 * q0.edge_cut + 64, "%s %s (%s) P=%d: edge cut %lld, "
+      SYNTH_ASSERT(q.edge_cut <= 2.5 * q0.edge_cut + 64, "%s %s (%s) P=%d: edge cut %lld, "
                    "metis %lld", deck, names[k], w->source, P, q.edge_cut, q0.edge_cut);
       balance_quality_destroy(&q);
     }
