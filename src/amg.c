@@ -202,7 +202,7 @@ static lidx local_cols(const amg *a, lidx l, HYPRE_BigInt *buf)
   for (lidx k = d->slot_ptr[l]; k < d->slot_ptr[l + 1]; k++) {
     lidx s = d->slot[k];
     const elem_block *b = &d->blocks[a->slot_blk[s]];
-    if (!b->K) continue;
+    if (b->type == ELEM_MASS) continue;
     lidx i = (s - b->slot0) / b->nnode;
     const lidx *cn = b->conn + (size_t)i * b->nnode;
     for (int j = 0; j < b->nnode; j++) buf[m++] = a->gnid[cn[j]];
@@ -452,7 +452,7 @@ int amg_create(MPI_Comm comm, decomp *d, amg **out)
   a->pos = ps_calloc((size_t)d->nblock + 1, sizeof *a->pos);
   for (int bi = 0; bi < d->nblock; bi++) {
     const elem_block *b = &d->blocks[bi];
-    if (!b->K) continue;
+    if (b->type == ELEM_MASS) continue;
     int nn2 = b->nnode;
     a->pos[bi] = ps_malloc((size_t)b->nelem * nn2 * nn2 * sizeof **a->pos + 1);
     for (lidx i = 0; i < b->nelem; i++) {

@@ -53,7 +53,11 @@ int ebe_create(decomp *d, ebe_ctx **out)
         }
     }
     e->fscale[bi] = ps_calloc((size_t)b->nelem + 1, sizeof(real));
-    b->K = ps_calloc((size_t)b->nelem * b->ndof * b->ndof, sizeof(real));
+    /* b->K on first use (stored_K): with ebe_set_scatter the element pass sums K_e into the
+     * local blocks and stores none. Untouched calloc pages are not resident, so this saves
+     * address space and commit charge, not RSS (the airbag's maxrss 25.6 -> 25.5 MB per
+     * rank): 5.8 MB per rank there, 1.15 GB for a 10^6-element M3D4 canopy, which counts
+     * where the kernel does not overcommit (vm.overcommit_memory = 2) */
     if (b->type <= ELEM_M3D9 && b->ms.wrinkle) b->wstate = ps_calloc((size_t)b->nelem * b->ngp, 1);
     if (b->type == ELEM_T3D2) b->slack = ps_calloc((size_t)b->nelem, sizeof(int));
   }
@@ -254,6 +258,14 @@ static int cable_elem(const elem_block *b, lidx i, const real *ue, const real *v
 
 /* The corner slots of a block with element matrices; payload blocks have none, so their
  * corners are zeroed (they add nothing to a product) and NULL comes back. */
+/* The stored element matrices of block b (not a payload's), allocated on first use: zero
+ * until an element pass without ebe_set_scatter writes them. */
+static real *stored_K(elem_block *b)
+{
+  if (!b->K) b->K = ps_calloc((size_t)b->nelem * b->ndof * b->ndof + 1, sizeof(real));
+  return b->K;
+}
+
 static real *matrix_corners(ebe_ctx *e, const elem_block *b)
 {
   real *corner = e->corner + 3 * (size_t)b->slot0;
@@ -304,6 +316,7 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     const real *geo = e->geo[bi];
     const size_t gs = (size_t)membrane_geom_size(b->type);
     real *cap9 = cap ? e->corner9 + (size_t)(cap == EBE_CAPTURE_BLOCKS ? 9 : 3) * b->slot0 : NULL;
+    if (want_K && !sc) stored_K(b);
 #pragma omp parallel reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
     {
       double c0 = thread_cpu_now();
@@ -422,6 +435,7 @@ PS_CLONES void ebe_apply(ebe_ctx *e, const real *x, real *y)
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
     const int nnode = b->nnode;
+    if (b->type != ELEM_MASS) stored_K(b);
     if (serial) {
       if (b->type != ELEM_MASS) EBE_TYPED(nnode, block_scatter(b, nn_, x, y))
       continue;
@@ -447,6 +461,7 @@ void ebe_diag(ebe_ctx *e, real *diag)
     real *corner = matrix_corners(e, b);
     const int nd = b->ndof;
     if (!corner) continue;
+    stored_K(b);
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
       diag_of(b->K + (size_t)i * nd * nd, 0, 1.0, b->nnode, EBE_CAPTURE_DIAG, corner + (size_t)i * nd);
@@ -465,6 +480,7 @@ void ebe_diag_blocks(ebe_ctx *e, real *blk)
     real *c9 = e->corner9 + 9 * (size_t)b->slot0;
     const int nd = b->ndof;
     if (b->type == ELEM_MASS) { memset(c9, 0, (size_t)(9 * b->nelem) * sizeof(real)); continue; }
+    stored_K(b);
 #pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
     for (lidx i = 0; i < b->nelem; i++)
       diag_of(b->K + (size_t)i * nd * nd, 0, 1.0, b->nnode, EBE_CAPTURE_BLOCKS, c9 + 9 * (size_t)i * b->nnode);

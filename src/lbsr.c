@@ -109,7 +109,7 @@ void lbsr_assemble(lbsr *A, const decomp *d)
     for (lidx q = d->slot_ptr[n]; q < d->slot_ptr[n + 1]; q++) {
       const lidx k = d->slot[q];
       const elem_block *b = &d->blocks[A->sblock[k]];
-      if (b->type == ELEM_MASS) continue;
+      if (b->type == ELEM_MASS || !b->K) continue;   /* no K stored yet: zero */
       const lidx off = k - b->slot0, i = off / b->nnode;
       const int a = (int)(off % b->nnode);
       const real *Ke = b->K + (size_t)i * b->ndof * b->ndof;
