@@ -72,7 +72,7 @@ static const keyword_def deck_keywords[] = {
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
                                      "PRECONDITIONER", "FORCING", "PREDICTOR", "PRODUCT",
-                                     "GLOBALIZATION", "TANGENT"}},
+                                     "GLOBALIZATION", "TANGENT", "MASS"}},
   [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
   [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
 };
@@ -1045,6 +1045,7 @@ static int kw_solver(deck *d, solver_opts *o)
   CALL(param_enum(d, "PRODUCT", product_from_name, "EBE or ASSEMBLED", &o->product));
   CALL(param_enum(d, "GLOBALIZATION", globalization_from_name, "LM or BACKTRACK", &o->globalization));
   CALL(param_enum(d, "TANGENT", tangent_from_name, "FRESH or KEPT", &o->tangent));
+  CALL(param_enum(d, "MASS", mass_from_name, "LUMPED or CONSISTENT", &o->mass));
   return 0;
 }
 
@@ -1137,7 +1138,8 @@ static int kw_begin(deck *d)
     m->steps[m->nstep].kind = -1;
     m->steps[m->nstep].line = d->line;
     m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
-                                              PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT, TANGENT_DEFAULT};
+                                              PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT, TANGENT_DEFAULT,
+                                              MASS_DEFAULT};
     m->nstep++;
     d->in_step = 1; d->step_line = d->line;
     break;

@@ -118,8 +118,11 @@ void ebe_destroy(ebe_ctx **ep)
   ebe_ctx *e = *ep;
   if (!e) return;
   free_loads(e);
-  for (int bi = 0; bi < e->d->nblock; bi++) { free(e->fscale[bi]); free(e->geo[bi]); }
-  free(e->fscale); free(e->geo);
+  for (int bi = 0; bi < e->d->nblock; bi++) {
+    free(e->fscale[bi]); free(e->geo[bi]);
+    if (e->dmass) free(e->dmass[bi]);
+  }
+  free(e->fscale); free(e->geo); free(e->dmass);
   free(e->pe); free(e->ce); free(e->cv); free(e->corner); free(e->corner9); free(e->thread_cpu);
   free(e);
   *ep = NULL;
@@ -317,6 +320,9 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     const size_t gs = (size_t)membrane_geom_size(b->type);
     real *cap9 = cap ? e->corner9 + (size_t)(cap == EBE_CAPTURE_BLOCKS ? 9 : 3) * b->slot0 : NULL;
     if (want_K && !sc) stored_K(b);
+    /* K_e = wK (Kt + dM (ca + cd d) / wK): the consistent mass beyond the lumped diagonal */
+    const real dmw = want_K && e->consistent && e->dmass && e->dmass[bi] && wK != 0.0
+                         ? (e->mass_ca + e->mass_cd * b->damping) / wK : 0.0;
 #pragma omp parallel reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
     {
       double c0 = thread_cpu_now();
@@ -336,6 +342,15 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));
+        if (Ke && dmw != 0.0) {   /* consistent mass beyond the lumped diagonal */
+          const int nn = b->nnode;
+          const real *m = e->dmass[bi] + (size_t)i * nn * nn;
+          for (int a = 0; a < nn; a++)
+            for (int q = 0; q < nn; q++) {
+              const real v = dmw * m[a * nn + q];
+              for (int r = 0; r < 3; r++) Kt[(3 * a + r) * nd + 3 * q + r] += v;
+            }
+        }
         if (Ke && sc) {   /* one thread (ebe_set_scatter): element order = each row's slot order */
           lbsr_add_elem(sc, b, i, Kt, wK);
           if (cap) diag_of(Kt, 1, wK, b->nnode, cap, cap9 + (size_t)i * (cap == EBE_CAPTURE_BLOCKS ? 3 : 1) * nd);
@@ -572,4 +587,65 @@ void ebe_stress_for_elems(ebe_ctx *e, const real *u, unsigned char *ws, real *ps
     }
     base += b->nelem;
   }
+}
+
+/* ---------- consistent mass (ebe.h) ---------- */
+
+int ebe_set_mass(ebe_ctx *e, int consistent, real ca, real cd)
+{
+  decomp *d = e->d;
+  int worst = KERN_OK;
+  if (consistent && !e->dmass) {
+    e->dmass = ps_calloc((size_t)d->nblock + 1, sizeof *e->dmass);
+    for (int bi = 0; bi < d->nblock; bi++) {
+      elem_block *b = &d->blocks[bi];
+      if (b->type == ELEM_MASS) continue;   /* a point: its mass is the lumped one */
+      const int nn = b->nnode;
+      const real secval = b->type == ELEM_T3D2 ? b->cs.A : b->ms.t;
+      real *dm = e->dmass[bi] = ps_malloc(((size_t)b->nelem * nn * nn + 1) * sizeof(real));
+      for (lidx i = 0; i < b->nelem; i++) {
+        real *m = dm + (size_t)i * nn * nn;
+        int st = mass_consistent_elem(b->type, b->X + (size_t)i * b->ndof, b->rho, secval, m);
+        if (st > worst) worst = st;
+        for (int a = 0; a < nn; a++) {
+          real row = 0;
+          for (int c = 0; c < nn; c++) row += m[a * nn + c];
+          m[a * nn + a] -= row;
+        }
+      }
+    }
+  }
+  e->consistent = consistent;
+  e->mass_ca = ca;
+  e->mass_cd = cd;
+  return worst;
+}
+
+void ebe_mass_apply(ebe_ctx *e, const real *z, real *y)
+{
+  decomp *d = e->d;
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    real *corner = matrix_corners(e, b);
+    if (!corner) continue;
+    const int nn = b->nnode;
+    const real *dm = e->dmass[bi], dd = b->damping;
+#pragma omp parallel for schedule(static) if (b->nelem >= EBE_OMP_MIN)
+    for (lidx i = 0; i < b->nelem; i++) {
+      const lidx *cn = b->conn + (size_t)i * nn;
+      const real *m = dm + (size_t)i * nn * nn;
+      real *c = corner + (size_t)i * 3 * nn;
+      for (int a = 0; a < nn; a++) {
+        real s0 = 0, s1 = 0, s2 = 0;
+        for (int q = 0; q < nn; q++) {
+          const real *zq = z + 6 * (size_t)cn[q], mq = m[a * nn + q];
+          s0 += mq * (zq[0] + dd * zq[3]);
+          s1 += mq * (zq[1] + dd * zq[4]);
+          s2 += mq * (zq[2] + dd * zq[5]);
+        }
+        c[3 * a] = s0; c[3 * a + 1] = s1; c[3 * a + 2] = s2;
+      }
+    }
+  }
+  gather_for_nodes(d, e->corner, y);
 }

@@ -34,6 +34,10 @@ typedef struct {
   int nthreads;
   double *thread_cpu;     /* per-thread CPU seconds in the element phase */
   struct lbsr_s *scatter; /* ebe_set_scatter: the pass sums K_e into this instead of storing it */
+  real **dmass;           /* ebe_set_mass: per membrane/cable block, per element, the scalar
+                           * nn x nn consistent mass minus its row sums (NULL: lumped only) */
+  int consistent;         /* the passes with matrices add dmass (mass_ca + mass_cd d) */
+  real mass_ca, mass_cd;
 } ebe_ctx;
 
 enum { EBE_CAPTURE_DIAG = 1, EBE_CAPTURE_BLOCKS = 2 };
@@ -60,6 +64,16 @@ void ebe_set_capture(ebe_ctx *e, int what);
  * (e->nthreads == 1; returns 0 and leaves it off otherwise). */
 int ebe_set_scatter(ebe_ctx *e, struct lbsr_s *A);
 void ebe_destroy(ebe_ctx **e);
+/* Consistent mass (MASS=CONSISTENT, docs/THEORY.md): the driver keeps the lumped (row-sum)
+ * masses on its diagonal, and the element side adds what the consistent matrix has beyond
+ * them, dM_e = M_e - diag(row sums of M_e), whose rows sum to zero. consistent = 1: the passes
+ * with matrices add dM_e (ca + cd d) to K_e (d the block's damping; ca = 1/(beta dt^2),
+ * cd = (1+alpha) gamma/(beta dt)), and ebe_mass_apply gives the residual's part. 0: off.
+ * Returns KERN_OK or the worst reason met computing dM_e (a degenerate element). */
+int ebe_set_mass(ebe_ctx *e, int consistent, real ca, real cd);
+/* y = sum_e dM_e (a_e + d b_e) (element mode in: z holds (a, b) as 6 values per local node;
+ * element mode out, 3 per node, partial at ghosts), in the fixed slot order. */
+void ebe_mass_apply(ebe_ctx *e, const real *z, real *y);
 
 /* Replace the element loads by those of step s of model m (collective-free). */
 void ebe_set_step_loads(ebe_ctx *e, const model *m, int s);

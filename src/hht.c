@@ -48,6 +48,9 @@ typedef struct {
   int rank;
   lidx n, nl;                  /* system dofs 3*nown, element-mode dofs 3*nloc */
   real *M, *C;                 /* per system dof: lumped mass, damping mass */
+  int consistent;              /* this step: MASS=CONSISTENT in a dynamic step (ebe_set_mass) */
+  real *zl, *ml;               /* consistent mass: (a, b) 6 per local node; its product, 3 per node */
+  real mass_ca;                /* the coefficient the element matrices were built with */
   real *u0, *v0, *a0, *u1, *v1, *a1;  /* element mode */
   real *F, *xl, *yl;           /* element mode work */
   real *G, *du, *Q0, *Pn, *Dg, *gwork;  /* system mode */
@@ -274,6 +277,7 @@ solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o)
   }
   if (o->product != PRODUCT_DEFAULT) so.product = o->product;
   if (o->tangent != TANGENT_DEFAULT) so.tangent = o->tangent;
+  if (o->mass != MASS_DEFAULT) so.mass = o->mass;
   so.product = product_resolve(so.product, so.precond);
   return so;
 }
@@ -340,6 +344,43 @@ static void kinematics(run_ctx *rc)
   if (rc->dynamic) hht_kinematics(&rc->hp, rc->n, rc->u0, rc->v0, rc->a0, rc->u1, rc->v1, rc->a1);
 }
 
+static void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out);
+
+/* y = sum_e dM_e (a_e + d b_e) from z = (a, b) at the owned nodes (6 per node; element mode
+ * after the localize), y system mode in its first n values. Collective. */
+static void mass_product(run_ctx *rc, real *z, real *y)
+{
+  timing_start(PH_GMRES_HALO);
+  comm_localize(rc->t, z, 6);
+  timing_stop(PH_GMRES_HALO);
+  ebe_mass_apply(rc->e, z, y);
+  timing_start(PH_MAT_GATHER);
+  comm_globalize(rc->t, y, 3);
+  timing_stop(PH_MAT_GATHER);
+}
+
+/* Consistent mass operator for the initial acceleration: y = (M_lumped + dM) x, fixed and
+ * massless dofs identity; preconditioned by the lumped diagonal. */
+static void op_mass(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  for (lidx l = 0; 3 * l < rc->n; l++)
+    for (int c = 0; c < 3; c++) {
+      const lidx i = 3 * l + c;
+      rc->zl[6 * l + c] = rc->fixed[i] || rc->M[i] <= 0 ? 0.0 : x[i];
+      rc->zl[6 * l + 3 + c] = 0.0;
+    }
+  mass_product(rc, rc->zl, rc->ml);
+  for (lidx i = 0; i < rc->n; i++)
+    y[i] = rc->fixed[i] || rc->M[i] <= 0 ? x[i] : rc->M[i] * x[i] + rc->ml[i];
+}
+
+static void op_mass_precond(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  for (lidx i = 0; i < rc->n; i++) y[i] = rc->fixed[i] || rc->M[i] <= 0 ? x[i] : x[i] / rc->M[i];
+}
+
 /* Residual G at the iterate (system mode), element matrices if want_K. Collective. */
 static int residual(run_ctx *rc, int want_K)
 {
@@ -360,9 +401,19 @@ static int residual(run_ctx *rc, int want_K)
   timing_stop(PH_MAT_GATHER);
   timing_count(CNT_ELEM_EVALS, rc->d->nelem);
   if (want_K) timing_count(CNT_MATRIX_PASSES, 1);
-  if (rc->dynamic)
+  if (rc->dynamic) {
     hht_residual(&rc->hp, rc->n, rc->F, rc->Pn, rc->M, rc->C, rc->a1, rc->v1, rc->v0, rc->Q0, rc->fixed, rc->G);
-  else
+    if (rc->consistent) {   /* + dM a1 + dC ((1+alpha) v1 - alpha v0), dC = d dM per element */
+      for (lidx l = 0; 3 * l < rc->n; l++)
+        for (int c = 0; c < 3; c++) {
+          const lidx i = 3 * l + c;
+          rc->zl[6 * l + c] = rc->a1[i];
+          rc->zl[6 * l + 3 + c] = w * rc->v1[i] - rc->alpha * rc->v0[i];
+        }
+      mass_product(rc, rc->zl, rc->ml);
+      for (lidx i = 0; i < rc->n; i++) if (!rc->fixed[i]) rc->G[i] += rc->ml[i];
+    }
+  } else
     for (lidx i = 0; i < rc->n; i++) rc->G[i] = rc->fixed[i] ? 0.0 : rc->F[i] - rc->Pn[i];
   return comm_allreduce_int_max(rc->t, st);
 }
@@ -662,6 +713,25 @@ static void initial_acceleration(run_ctx *rc, real t, real ramp)
     rc->Q0[i] = rc->F[i] - rc->Pn[i];
     rc->a0[i] = (rc->fixed[i] || rc->M[i] <= 0) ? 0.0 : -(rc->Q0[i] + rc->C[i] * rc->v0[i]) / rc->M[i];
   }
+  if (rc->consistent) {
+    /* (M_lumped + dM) a0 = -(Q0 + C v0 + dC v0): GMRES on the mass (its condition number is
+     * a few, so a handful of iterations), started from the lumped answer */
+    for (lidx l = 0; 3 * l < rc->n; l++)
+      for (int c = 0; c < 3; c++) { rc->zl[6 * l + c] = 0.0; rc->zl[6 * l + 3 + c] = rc->v0[3 * l + c]; }
+    mass_product(rc, rc->zl, rc->ml);
+    for (lidx i = 0; i < rc->n; i++)
+      rc->gwork[i] = (rc->fixed[i] || rc->M[i] <= 0) ? 0.0 : -(rc->Q0[i] + rc->C[i] * rc->v0[i] + rc->ml[i]);
+    gmres_op op = {rc->n, op_mass, op_mass_precond, op_dots, rc};
+    gmres_opts go = {1e-13, 0.0, 30, 300, 0, 0};
+    size_t need = gmres_work_size(rc->n, go.restart);
+    if (need > rc->gmres_work_n) {
+      free(rc->gmres_work);
+      rc->gmres_work = ps_malloc(need * sizeof(real));
+      rc->gmres_work_n = need;
+    }
+    gmres_result gr;
+    gmres_solve(&op, rc->gwork, rc->a0, &go, rc->gmres_work, &gr);
+  }
   timing_stop(PH_INIT_ACCEL);
 }
 
@@ -801,6 +871,13 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     step_setup(rc, s);
     rc->dynamic = st->kind == STEP_DYNAMIC;
     rc->alpha = rc->dynamic ? st->alpha : 0.0;
+    rc->consistent = rc->dynamic && rc->so.mass == MASS_CONSISTENT;
+    if (rc->consistent && !rc->zl) { rc->zl = vec(2 * nl); rc->ml = vec(nl); }
+    if (ebe_set_mass(rc->e, rc->consistent, 0.0, 0.0) != KERN_OK) {
+      err = ps_error(PS_EINPUT, "step %d: an element's consistent mass matrix is degenerate", s + 1);
+      break;
+    }
+    rc->mass_ca = 0.0;
     int ofreq = st->output_freq ? st->output_freq : m->output_freq;
     /* history: model-level and step-level requests */
     int np = st->nprint + m->nprint;
@@ -839,6 +916,12 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       for (;;) {
         rc->hp = hht_params_make(rc->alpha, h);
         rc->cv = rc->hp.cv;
+        if (rc->consistent) {
+          /* the element matrices carry dM / (beta h^2): kept ones are stale once h changes */
+          if (rc->hp.ca != rc->mass_ca) rc->kept_ok = 0;
+          rc->mass_ca = rc->hp.ca;
+          ebe_set_mass(rc->e, 1, rc->hp.ca, (1.0 + rc->alpha) * rc->hp.cv);
+        }
         real ramp = rc->dynamic ? 1.0 : (t + h) / T;
         r = newton(rc, t + h, ramp);
         timing_start(PH_CONVERGENCE);
@@ -939,6 +1022,7 @@ done:
   free(rc->u0); free(rc->v0); free(rc->a0); free(rc->u1); free(rc->v1); free(rc->a1);
   free(rc->F); free(rc->xl); free(rc->yl); free(rc->G); free(rc->du); free(rc->Q0); free(rc->Pn);
   free(rc->Dg); ebe_precond_free(&rc->pc); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
+  free(rc->zl); free(rc->ml);
   free(rc->cell_type); free(rc->cell_id); free(rc->cell_ptr); free(rc->cell_conn); free(rc->ws); free(rc->ps);
   free(rc->frame_times);
   free(rc->gmres_work);

@@ -20,6 +20,7 @@ static const char *usage =
   "  parasol run DECK [--out DIR] [--balance STRATEGY] [--threads N] [--bind] [--timing-json F]\n"
   "                   [--precond jacobi|bjacobi|twolevel|amg] [--checkpoint-every N] [--restart FILE]\n"
   "                   [--weights FILE] [--forcing ew|fixed] [--product ebe|assembled] [--tangent kept|fresh]\n"
+  "                   [--mass lumped|consistent]\n"
   "                   [--quiet]\n"
   "  parasol gen airbag|airbag-classic|g12|hencky|catenary [--key value ...] > deck.inp\n"
   "  parasol partition DECK --parts LIST --strategy NAME|all [--csv] [--weights FILE]\n"

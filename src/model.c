@@ -11,7 +11,7 @@ void model_init(model *m)
 {
   memset(m, 0, sizeof *m);
   m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT,
-                            GLOB_DEFAULT, TANGENT_DEFAULT};
+                            GLOB_DEFAULT, TANGENT_DEFAULT, MASS_DEFAULT};
 }
 
 static void set_free(set *s, int n)
@@ -126,6 +126,7 @@ static const char *const predictor_names[] = {"default", "newmark", "taylor"};
 static const char *const product_names[] = {"default", "ebe", "assembled"};
 static const char *const glob_names[] = {"default", "lm", "backtrack"};
 static const char *const tangent_names[] = {"default", "fresh", "kept"};
+static const char *const mass_names[] = {"default", "lumped", "consistent"};
 #define NNAMES(t) ((int)(sizeof t / sizeof t[0]))
 _Static_assert(NNAMES(precond_names) == PRECOND_TWOLEVEL + 1, "a name for every PRECOND_*");
 _Static_assert(NNAMES(forcing_names) == FORCING_EW + 1, "a name for every FORCING_*");
@@ -133,6 +134,7 @@ _Static_assert(NNAMES(predictor_names) == PREDICT_TAYLOR + 1, "a name for every 
 _Static_assert(NNAMES(product_names) == PRODUCT_ASSEMBLED + 1, "a name for every PRODUCT_*");
 _Static_assert(NNAMES(glob_names) == GLOB_BACKTRACK + 1, "a name for every GLOB_*");
 _Static_assert(NNAMES(tangent_names) == TANGENT_KEPT + 1, "a name for every TANGENT_*");
+_Static_assert(NNAMES(mass_names) == MASS_CONSISTENT + 1, "a name for every MASS_*");
 
 static const char *name_of(const char *const *names, int n, int v) { return v > 0 && v < n ? names[v] : names[0]; }
 /* enum of a name, any case; 0 (the "default" slot is not a name one can give) if unknown */
@@ -155,6 +157,8 @@ const char *globalization_name(int v) { return name_of(glob_names, NNAMES(glob_n
 int globalization_from_name(const char *name) { return enum_of(glob_names, NNAMES(glob_names), name); }
 const char *tangent_name(int v) { return name_of(tangent_names, NNAMES(tangent_names), v); }
 int tangent_from_name(const char *name) { return enum_of(tangent_names, NNAMES(tangent_names), name); }
+const char *mass_name(int v) { return name_of(mass_names, NNAMES(mass_names), v); }
+int mass_from_name(const char *name) { return enum_of(mass_names, NNAMES(mass_names), name); }
 
 /* Not given: jacobi keeps the study's element-by-element product, the others take the
  * assembled one (the airbag's products 2.2x faster on 1 rank, 1.5x on 2; docs/SOLVER.md). */
@@ -185,7 +189,7 @@ solver_opts model_solver_opts(const model *m, int s)
    * FRESH's own spread, 3 to 27 with NEWTON TOL 0.9e-6 to 1.1e-6): like EW, decks and runs
    * ask for it (--tangent kept; the demo does; docs/THEORY.md). */
   const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED, PREDICT_NEWMARK,
-                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH};
+                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH, MASS_LUMPED};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;
 #define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
@@ -195,7 +199,7 @@ solver_opts model_solver_opts(const model *m, int s)
    * neither gives it (product_resolve decides, after --precond) */
 #define PICK_ENUM(f) o.f = ss->f ? ss->f : (ms->f ? ms->f : def.f)
   PICK_ENUM(precond); PICK_ENUM(forcing); PICK_ENUM(predictor); PICK_ENUM(product); PICK_ENUM(globalization);
-  PICK_ENUM(tangent);
+  PICK_ENUM(tangent); PICK_ENUM(mass);
 #undef PICK_ENUM
   /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
    * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton

@@ -108,6 +108,14 @@ enum { TANGENT_DEFAULT = 0, TANGENT_FRESH, TANGENT_KEPT };
 const char *tangent_name(int tangent);
 int tangent_from_name(const char *name);
 
+/* The mass matrix of membranes and cables in dynamic steps: lumped (row sums, diagonal per
+ * node; the default) or consistent (the element matrices of the shape functions, applied
+ * element by element; payload masses are points either way). "lumped", "consistent";
+ * MASS_* of a name, any case, 0 if unknown. */
+enum { MASS_DEFAULT = 0, MASS_LUMPED, MASS_CONSISTENT };
+const char *mass_name(int mass);
+int mass_from_name(const char *name);
+
 /* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT,
  * TANGENT_DEFAULT) means
  * "not given here". */
@@ -123,6 +131,7 @@ typedef struct {
   int product;
   int globalization;
   int tangent;
+  int mass;
 } solver_opts;
 
 typedef struct {

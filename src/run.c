@@ -21,7 +21,7 @@
 
 typedef struct {
   const char *deck, *out, *balance, *timing_json, *restart, *weights;
-  int threads, bind, quiet, checkpoint_every, precond, forcing, product, tangent, progress;
+  int threads, bind, quiet, checkpoint_every, precond, forcing, product, tangent, mass, progress;
 } run_args;
 
 static int rank_of(void) { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
@@ -98,6 +98,11 @@ static int parse_run(int argc, char **argv, run_args *a)
       a->tangent = tangent_from_name(v);
       if (!a->tangent) return ps_error(PS_EINPUT, "unknown --tangent '%s' (fresh or kept)", v);
     }
+    else if (!strcmp(o, "--mass")) {
+      NEEDV();
+      a->mass = mass_from_name(v);
+      if (!a->mass) return ps_error(PS_EINPUT, "unknown --mass '%s' (lumped or consistent)", v);
+    }
     else if (!strcmp(o, "--precond")) {
       NEEDV();
       a->precond = precond_from_name(v);
@@ -125,7 +130,7 @@ static int read_and_share(MPI_Comm comm, const char *path, model *m)
   return PS_OK;
 }
 
-static void print_header(const model *m, const run_args *a, int pc, int fo, int pr, int tg, int nranks, int nthreads,
+static void print_header(const model *m, const run_args *a, int pc, int fo, int pr, int tg, int ms, int nranks, int nthreads,
                          const char *topoline, const char *warn, const char *bindnote)
 {
   gidx cnt[ELEM_NTYPES];
@@ -135,6 +140,7 @@ static void print_header(const model *m, const run_args *a, int pc, int fo, int 
          nranks, nthreads, a->balance, precond_name(pc), fo == FORCING_EW ? "Eisenstat-Walker" : "fixed GMRES TOL",
          pr == PRODUCT_EBE ? "element by element" : "assembled (local blocks)",
          tg == TANGENT_FRESH ? "fresh every iteration" : "kept near convergence");
+  if (ms == MASS_CONSISTENT) printf("  mass: consistent (membranes and cables)\n");
   printf("  %s\n", topoline);
   if (bindnote[0]) printf("  %s\n", bindnote);
   if (warn && warn[0]) printf("  warning: %s\n", warn);
@@ -216,11 +222,11 @@ int run_command(int argc, char **argv)
   free(part); free(owner);
   if (st) { model_destroy(&m); return st; }
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.precond,
-                        a.checkpoint_every, a.restart, 10, a.forcing, a.product, a.tangent};
+                        a.checkpoint_every, a.restart, 10, a.forcing, a.product, a.tangent, a.mass};
   /* the first step's preconditioner, forcing and product, for the header and the timing report */
   const solver_opts so0 = solver_step_opts(&m, 0, &so);
   const int pcode = so0.precond, fcode = so0.forcing, rcode = so0.product;
-  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, rcode, so0.tangent, nranks, nthreads, topoline, warn, bindnote);
+  if (rank == 0 && !a.quiet) print_header(&m, &a, pcode, fcode, rcode, so0.tangent, so0.mass, nranks, nthreads, topoline, warn, bindnote);
 
   solver_summary sum;
   st = solver_run(comm, &m, d, &so, &sum);
@@ -235,7 +241,8 @@ int run_command(int argc, char **argv)
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4]},
                     m.nstep ? m.steps[0].dt : 0, sum.increments,
-                    cost_all > 0 ? cost_me / cost_all : -1, fc, product_name(rcode), tangent_name(so0.tangent)};
+                    cost_all > 0 ? cost_me / cost_all : -1, fc, product_name(rcode), tangent_name(so0.tangent),
+                    mass_name(so0.mass)};
   timing_count(CNT_MESSAGES, (double)d->trace->messages);
   timing_count(CNT_BYTES, (double)d->trace->bytes);
   /* a run that failed before its first Newton iteration (a checkpoint that cannot be read)

@@ -18,6 +18,7 @@ typedef struct {
   int forcing;              /* --forcing: FORCING_* or FORCING_DEFAULT (deck decides) */
   int product;              /* --product: PRODUCT_* or PRODUCT_DEFAULT (deck, then product_resolve) */
   int tangent;              /* --tangent: TANGENT_* or TANGENT_DEFAULT (deck decides) */
+  int mass;                 /* --mass: MASS_* or MASS_DEFAULT (deck decides) */
 } solver_opts_run;
 
 typedef struct {
@@ -29,7 +30,7 @@ typedef struct {
 } solver_summary;
 
 /* The solver options step s runs with: the deck's (model_solver_opts) under the command
- * line's --precond, --forcing, --product and --tangent, the product resolved (product_resolve) and,
+ * line's --precond, --forcing, --product, --tangent and --mass, the product resolved (product_resolve) and,
  * when --precond changed the preconditioner and no deck gives MAX GMRES, that
  * preconditioner's default cap. */
 solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o);

@@ -430,6 +430,8 @@ static int write_json(const char *path, const timing_info *info, const reduced *
   json_str(f, info ? info->product : NULL);
   fputs(",\n  \"tangent\": ", f);
   json_str(f, info ? info->tangent : NULL);
+  fputs(",\n  \"mass\": ", f);
+  json_str(f, info ? info->mass : NULL);
   fputs(",\n  \"deck\": ", f);
   json_str(f, info ? info->deck : NULL);
   fprintf(f, ",\n  \"model\": {\"nodes\": %lld, \"elements\": %lld, \"equations\": %lld",

@@ -81,6 +81,7 @@ typedef struct {
   const char *forcing;      /* "ew" or "fixed" (NULL: not given) */
   const char *product;      /* "ebe" or "assembled" (NULL: not given) */
   const char *tangent;      /* "fresh" or "kept" (NULL: not given) */
+  const char *mass;         /* "lumped" or "consistent" (NULL: not given) */
 } timing_info;
 
 /* Total: the driver times every top-level section (Table 2 rows) and PH_TOTAL from start

@@ -2,7 +2,7 @@
 # t441_cli_errors: command-line mistakes give exit 1, one clear "parasol: ..." message on stderr,
 # nothing on stdout that looks like a run, and no output directory (or no history in it):
 # unknown option, unknown command, option without its value, --threads 0, unknown --precond
-# name, unknown --forcing, --product and --tangent, an unknown PRECONDITIONER= in a deck (FILE:LINE: message), a missing
+# name, unknown --forcing, --product, --tangent and --mass, an unknown PRECONDITIONER= in a deck (FILE:LINE: message), a missing
 # deck file, no deck, an unwritable --out (under /proc, and under a regular file), and an
 # unwritable --timing-json (missing directory, under a regular file): refused before the run;
 # a --restart checkpoint that does not exist: the error, and no timing table or JSON.
@@ -40,6 +40,7 @@ expect "unknown --precond" "unknown preconditioner 'foo'.*jacobi.*amg" "$dir/o3"
 expect "unknown --forcing" "unknown --forcing 'bogus'" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --forcing bogus
 expect "unknown --product" "unknown --product 'csr'.*ebe or assembled" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --product csr
 expect "unknown --tangent" "unknown --tangent 'secant'.*fresh or kept" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --tangent secant
+expect "unknown --mass" "unknown --mass 'heavy'.*lumped or consistent" "$dir/o4m" run "$dir/a.inp" --out "$dir/o4m" --mass heavy
 expect "deck PRECONDITIONER=FOO" "badpc.inp:$line: PRECONDITIONER=FOO.*JACOBI.*AMG" "$dir/o5" run "$dir/badpc.inp" --out "$dir/o5"
 expect "missing deck" "$dir/none.inp: cannot open" "$dir/o6" run "$dir/none.inp" --out "$dir/o6"
 expect "no deck" "needs a deck" "" run

@@ -149,6 +149,7 @@ int main(void)
     EQ(o.product, PRODUCT_DEFAULT); EQ(product_resolve(o.product, o.precond), PRODUCT_ASSEMBLED);
     EQ(s->solver.globalization, GLOB_DEFAULT); EQ(o.globalization, GLOB_LM);
     EQ(s->solver.tangent, TANGENT_DEFAULT); EQ(o.tangent, TANGENT_FRESH);
+    EQ(s->solver.mass, MASS_DEFAULT); EQ(o.mass, MASS_LUMPED);
     EQ(product_resolve(PRODUCT_DEFAULT, PRECOND_JACOBI), PRODUCT_EBE);   /* the study's method */
     EQ(product_resolve(PRODUCT_EBE, PRECOND_BJACOBI), PRODUCT_EBE);
 
@@ -165,6 +166,7 @@ int main(void)
       EQ(o1.product, PRODUCT_ASSEMBLED); EQ(product_resolve(o1.product, o1.precond), PRODUCT_ASSEMBLED);
       EQ(o1.globalization, GLOB_BACKTRACK);
       EQ(o1.tangent, TANGENT_KEPT);
+      EQ(o1.mass, MASS_CONSISTENT);
     }
     EQ(s->nbc, 3);
     if (s->nbc == 3) { BC(&s->bcs[0], 14, 0, 0); BC(&s->bcs[1], 14, 1, 0); BC(&s->bcs[2], 14, 2, 0); }
