@@ -3,16 +3,24 @@ root=${root:-$(cd "$(dirname "$0")/../.." && pwd)}
 PARASOL=${PARASOL:-$root/build/parasol}
 [ -x "$PARASOL" ] || { echo "$0: $PARASOL not built (make -j2 build/parasol)" >&2; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# the caller's OMP_WAIT_POLICY, if any, is what prun uses
+PRUN_WAIT_POLICY=${OMP_WAIT_POLICY:-}
 export OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1
 if ! command -v jq >/dev/null 2>&1; then
   if [ "$(id -u)" = 0 ]; then apt-get install -y jq >/dev/null 2>&1 || true; fi
   command -v jq >/dev/null 2>&1 || { echo "$0: needs jq (apt-get install jq)" >&2; exit 1; }
 fi
-# prun P THREADS ARGS...: parasol run on P ranks (mpirun --oversubscribe when P > 1)
+# prun P THREADS ARGS...: parasol run on P ranks (mpirun --oversubscribe when P > 1). Idle
+# OpenMP threads spin (OMP_WAIT_POLICY=ACTIVE) when P x THREADS fits the cores, and sleep
+# (PASSIVE) when ranks share cores: one rank x 2 threads on the airbag's first 20
+# increments, 15.6 s against 19.3 s (docs/EXPERIMENTS.md §6). OMP_WAIT_POLICY set by the
+# caller wins.
 prun() {
   _p=$1; _t=$2; shift 2
-  if [ "$_p" = 1 ]; then OMP_NUM_THREADS=$_t "$PARASOL" run "$@" --threads "$_t"
-  else OMP_NUM_THREADS=$_t mpirun --oversubscribe -np "$_p" "$PARASOL" run "$@" --threads "$_t"; fi
+  _w=${PRUN_WAIT_POLICY:-}
+  [ -n "$_w" ] || { if [ $((_p * _t)) -le "$(nproc)" ]; then _w=ACTIVE; else _w=PASSIVE; fi; }
+  if [ "$_p" = 1 ]; then OMP_WAIT_POLICY=$_w OMP_NUM_THREADS=$_t "$PARASOL" run "$@" --threads "$_t"
+  else OMP_WAIT_POLICY=$_w OMP_NUM_THREADS=$_t mpirun --oversubscribe -np "$_p" "$PARASOL" run "$@" --threads "$_t"; fi
 }
 # jphase FILE NAME FIELD: a phase's field (cpu_max, wall_max, calls, ...)
 jphase() { jq -r --arg n "$2" --arg f "$3" '.phases[] | select(.name == $n) | .[$f]' "$1"; }
