@@ -346,6 +346,18 @@ static void kinematics(run_ctx *rc)
 
 static void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real *out);
 
+/* GMRES's scratch for GMRES(restart) on the system dofs, grown on demand and kept */
+static real *gmres_workspace(run_ctx *rc, int restart)
+{
+  size_t need = gmres_work_size(rc->n, restart);
+  if (need > rc->gmres_work_n) {
+    free(rc->gmres_work);
+    rc->gmres_work = ps_malloc(need * sizeof(real));
+    rc->gmres_work_n = need;
+  }
+  return rc->gmres_work;
+}
+
 /* y = sum_e dM_e (a_e + d b_e) from z = (a, b) at the owned nodes (6 per node; element mode
  * after the localize), y system mode in its first n values. Collective. */
 static void mass_product(run_ctx *rc, real *z, real *y)
@@ -584,13 +596,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
      * its Givens estimate */
     gmres_opts go = {eta, 0.0, rc->so.restart, rc->so.max_gmres, 1, 1};
     gmres_result gr;
-    size_t need = gmres_work_size(n, go.restart);
-    if (need > rc->gmres_work_n) {
-      free(rc->gmres_work);
-      rc->gmres_work = ps_malloc(need * sizeof(real));
-      rc->gmres_work_n = need;
-    }
-    gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
+    gmres_solve(&op, rc->gwork, rc->du, &go, gmres_workspace(rc, go.restart), &gr);
     if (use_amg && !fresh && gr.reason == GMRES_DIVERGED_ITS) {
       /* a lagged hierarchy that left GMRES at its cap gives a poor Newton step: rebuild it
        * and solve again (the airbag's first 20 steps: 887 Newton iterations, 9 cut-backs and
@@ -723,14 +729,8 @@ static void initial_acceleration(run_ctx *rc, real t, real ramp)
       rc->gwork[i] = (rc->fixed[i] || rc->M[i] <= 0) ? 0.0 : -(rc->Q0[i] + rc->C[i] * rc->v0[i] + rc->ml[i]);
     gmres_op op = {rc->n, op_mass, op_mass_precond, op_dots, rc};
     gmres_opts go = {1e-13, 0.0, 30, 300, 0, 0};
-    size_t need = gmres_work_size(rc->n, go.restart);
-    if (need > rc->gmres_work_n) {
-      free(rc->gmres_work);
-      rc->gmres_work = ps_malloc(need * sizeof(real));
-      rc->gmres_work_n = need;
-    }
     gmres_result gr;
-    gmres_solve(&op, rc->gwork, rc->a0, &go, rc->gmres_work, &gr);
+    gmres_solve(&op, rc->gwork, rc->a0, &go, gmres_workspace(rc, go.restart), &gr);
   }
   timing_stop(PH_INIT_ACCEL);
 }
@@ -873,7 +873,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     rc->alpha = rc->dynamic ? st->alpha : 0.0;
     rc->consistent = rc->dynamic && rc->so.mass == MASS_CONSISTENT;
     if (rc->consistent && !rc->zl) { rc->zl = vec(2 * nl); rc->ml = vec(nl); }
-    if (ebe_set_mass(rc->e, rc->consistent, 0.0, 0.0) != KERN_OK) {
+    /* the reader has checked every element's reference, so this is a safeguard; collective */
+    if (comm_allreduce_int_max(rc->t, ebe_set_mass(rc->e, rc->consistent, 0.0, 0.0) != KERN_OK)) {
       err = ps_error(PS_EINPUT, "step %d: an element's consistent mass matrix is degenerate", s + 1);
       break;
     }
