@@ -64,6 +64,15 @@ static int parse_int(const char *opt, const char *v, int lo, int *out)
   return PS_OK;
 }
 
+/* An enum option (--forcing, --product, --tangent, --mass): its value by the model's
+ * name lookup (0: unknown), or "unknown OPT 'v' (choices)". */
+static int parse_enum(const char *opt, const char *v, int (*from_name)(const char *), const char *choices, int *out)
+{
+  *out = from_name(v);
+  if (!*out) return ps_error(PS_EINPUT, "unknown %s '%s' (%s)", opt, v, choices);
+  return PS_OK;
+}
+
 static int parse_run(int argc, char **argv, run_args *a)
 {
   memset(a, 0, sizeof *a);
@@ -83,26 +92,10 @@ static int parse_run(int argc, char **argv, run_args *a)
     else if (!strcmp(o, "--weights")) { NEEDV(); a->weights = v; }
     else if (!strcmp(o, "--quiet")) a->quiet = 1;
     else if (!strcmp(o, "--progress")) a->progress = 1;
-    else if (!strcmp(o, "--forcing")) {
-      NEEDV();
-      a->forcing = forcing_from_name(v);
-      if (!a->forcing) return ps_error(PS_EINPUT, "unknown --forcing '%s' (fixed or ew)", v);
-    }
-    else if (!strcmp(o, "--product")) {
-      NEEDV();
-      a->product = product_from_name(v);
-      if (!a->product) return ps_error(PS_EINPUT, "unknown --product '%s' (ebe or assembled)", v);
-    }
-    else if (!strcmp(o, "--tangent")) {
-      NEEDV();
-      a->tangent = tangent_from_name(v);
-      if (!a->tangent) return ps_error(PS_EINPUT, "unknown --tangent '%s' (fresh or kept)", v);
-    }
-    else if (!strcmp(o, "--mass")) {
-      NEEDV();
-      a->mass = mass_from_name(v);
-      if (!a->mass) return ps_error(PS_EINPUT, "unknown --mass '%s' (lumped or consistent)", v);
-    }
+    else if (!strcmp(o, "--forcing")) { NEEDV(); CALL(parse_enum(o, v, forcing_from_name, "fixed or ew", &a->forcing)); }
+    else if (!strcmp(o, "--product")) { NEEDV(); CALL(parse_enum(o, v, product_from_name, "ebe or assembled", &a->product)); }
+    else if (!strcmp(o, "--tangent")) { NEEDV(); CALL(parse_enum(o, v, tangent_from_name, "fresh or kept", &a->tangent)); }
+    else if (!strcmp(o, "--mass")) { NEEDV(); CALL(parse_enum(o, v, mass_from_name, "lumped or consistent", &a->mass)); }
     else if (!strcmp(o, "--precond")) {
       NEEDV();
       a->precond = precond_from_name(v);

@@ -1,4 +1,7 @@
-# hist_cmp.sh: comparison of two node-history CSVs, sourced by the shell tests.
+# hist_cmp.sh: what the shell tests share, sourced by them: comparison of two node-history
+# CSVs, and counts read from a timing JSON.
+# json_count FILE KEY: the integer value of "KEY" in a --timing-json file (empty if absent)
+json_count() { sed -n "s/.*\"$2\": *\([0-9]*\).*/\1/p" "$1"; }
 # cmp_hist A B TOL: same rows, max |u_A - u_B| <= TOL * max |u_A|
 cmp_hist() {
   awk -F, -v tol="$3" '

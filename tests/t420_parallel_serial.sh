@@ -33,7 +33,6 @@ cp "$(dirname "$0")/t420_mixed.inp" "$dir/m.inp" || exit 1
 for d in a h m; do tight "$dir/$d.inp" > "$dir/$d-tight.inp"; done
 
 . tests/hist_cmp.sh   # cmp_hist A B TOL
-newton() { sed -n 's/.*"newton_iterations": *\([0-9]*\).*/\1/p' "$1"; }
 
 for d in a h m; do
   for pc in jacobi amg bjacobi twolevel jacobi-asm; do
@@ -52,7 +51,7 @@ for d in a h m; do
         b=$(basename "$h")
         r=$(cmp_hist "$h" "$o/$b" 1e-9) || err "$d $pc np=$np $b differs from np=1: $r"
       done
-      n1=$(newton "$dir/$d-$pc-1.json"); nn=$(newton "$o.json")
+      n1=$(json_count "$dir/$d-$pc-1.json" newton_iterations); nn=$(json_count "$o.json" newton_iterations)
       [ -n "$n1" ] && [ "$n1" = "$nn" ] || err "$d $pc np=$np: $nn Newton iterations, np=1 has $n1"
     done
   done

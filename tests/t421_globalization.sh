@@ -12,7 +12,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
 fail=0
 err() { echo "t421_globalization: $*"; fail=1; }
-damped() { sed -n 's/.*"damped_solves": *\([0-9]*\).*/\1/p' "$1"; }
+. tests/hist_cmp.sh
 
 "$PARASOL" gen airbag --n 16 --steps 30 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
 "$PARASOL" gen hencky --n 4 > "$dir/h.inp" || { echo "gen hencky failed"; exit 1; }
@@ -21,11 +21,10 @@ for g in LM BACKTRACK; do
   timeout 120 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/a-$g.inp" --out "$dir/o-$g" --quiet \
     --timing-json "$dir/$g.json" > "$dir/$g.log" 2>&1 || { err "$g run failed"; tail -5 "$dir/$g.log"; }
 done
-n=$(damped "$dir/LM.json"); [ -n "$n" ] && [ "$n" -gt 0 ] || err "LM: damped_solves '$n', want > 0"
-n=$(damped "$dir/BACKTRACK.json"); [ "$n" = 0 ] || err "BACKTRACK: damped_solves '$n', want 0"
-. tests/hist_cmp.sh
+n=$(json_count "$dir/LM.json" damped_solves); [ -n "$n" ] && [ "$n" -gt 0 ] || err "LM: damped_solves '$n', want > 0"
+n=$(json_count "$dir/BACKTRACK.json" damped_solves); [ "$n" = 0 ] || err "BACKTRACK: damped_solves '$n', want 0"
 r=$(cmp_hist "$dir/o-LM/history-CENTER.csv" "$dir/o-BACKTRACK/history-CENTER.csv" 1e-8) || err "LM and BACKTRACK differ: $r"
 
 "$PARASOL" run "$dir/h.inp" --out "$dir/oh" --quiet --timing-json "$dir/h.json" > "$dir/h.log" 2>&1 || err "hencky run failed"
-n=$(damped "$dir/h.json"); [ "$n" = 0 ] || err "static hencky: damped_solves '$n', want 0"
+n=$(json_count "$dir/h.json" damped_solves); [ "$n" = 0 ] || err "static hencky: damped_solves '$n', want 0"
 exit $fail

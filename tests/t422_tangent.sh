@@ -18,7 +18,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
 fail=0
 err() { echo "t422_tangent: $*"; fail=1; }
-count() { sed -n "s/.*\"$2\": *\([0-9]*\).*/\1/p" "$1"; }
+. tests/hist_cmp.sh
 calls() { sed -n "s/.*\"name\": \"$2\", \"calls\": *\([0-9]*\).*/\1/p" "$1"; }
 
 "$PARASOL" gen airbag --n 16 --steps 150 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
@@ -32,21 +32,20 @@ for t in KEPT FRESH; do
 done
 timeout 60 "$PARASOL" run "$dir/h.inp" --out "$dir/h-default" --quiet --timing-json "$dir/hd.json" > "$dir/hd.log" 2>&1 ||
   err "hencky default run failed"
-n=$(count "$dir/hd.json" kept_solves); [ "$n" = 0 ] || err "default (no TANGENT=): kept_solves '$n', want 0"
+n=$(json_count "$dir/hd.json" kept_solves); [ "$n" = 0 ] || err "default (no TANGENT=): kept_solves '$n', want 0"
 timeout 60 "$PARASOL" run "$dir/h.inp" --out "$dir/h-cli" --quiet --tangent kept --timing-json "$dir/hk.json" > "$dir/hk.log" 2>&1 ||
   err "hencky --tangent kept run failed"
-n=$(count "$dir/hk.json" kept_solves); [ -n "$n" ] && [ "$n" -gt 0 ] || err "hencky --tangent kept: kept_solves '$n', want > 0"
-k=$(count "$dir/KEPT.json" kept_solves); [ -n "$k" ] && [ "$k" -gt 0 ] || err "KEPT: kept_solves '$k', want > 0"
-n=$(count "$dir/FRESH.json" kept_solves); [ "$n" = 0 ] || err "FRESH: kept_solves '$n', want 0"
+n=$(json_count "$dir/hk.json" kept_solves); [ -n "$n" ] && [ "$n" -gt 0 ] || err "hencky --tangent kept: kept_solves '$n', want > 0"
+k=$(json_count "$dir/KEPT.json" kept_solves); [ -n "$k" ] && [ "$k" -gt 0 ] || err "KEPT: kept_solves '$k', want > 0"
+n=$(json_count "$dir/FRESH.json" kept_solves); [ "$n" = 0 ] || err "FRESH: kept_solves '$n', want 0"
 for t in KEPT FRESH; do
-  mp=$(count "$dir/$t.json" matrix_passes)
+  mp=$(json_count "$dir/$t.json" matrix_passes)
   g=$(calls "$dir/$t.json" "GMRES solver")
-  kk=$(count "$dir/$t.json" kept_solves)
+  kk=$(json_count "$dir/$t.json" kept_solves)
   [ -n "$mp" ] && [ -n "$g" ] && [ $((mp + kk)) -ge "$g" ] || err "$t: matrix passes $mp + kept $kk < solves $g"
 done
-mk=$(count "$dir/KEPT.json" matrix_passes); mf=$(count "$dir/FRESH.json" matrix_passes)
+mk=$(json_count "$dir/KEPT.json" matrix_passes); mf=$(json_count "$dir/FRESH.json" matrix_passes)
 [ -n "$mk" ] && [ -n "$mf" ] && [ "$mk" -lt "$mf" ] || err "matrix passes: KEPT $mk, FRESH $mf; want fewer with KEPT"
-. tests/hist_cmp.sh
 r=$(cmp_hist "$dir/o-KEPT/history-CENTER.csv" "$dir/o-FRESH/history-CENTER.csv" 1e-8) || err "airbag KEPT and FRESH differ: $r"
 hk=$(ls "$dir"/h-KEPT/history-*.csv 2>/dev/null | head -1)
 [ -n "$hk" ] || err "hencky: no history written"

@@ -91,7 +91,7 @@ for ms in consistent lumped; do
     grep -q "\"mass\": \"$ms\"" "$o.json" || err "sheet $ms np=$np: timing JSON has no \"mass\": \"$ms\""
     # the problem is linear at this amplitude: an exact tangent (the consistent mass in the
     # element matrices too) converges in one Newton iteration per increment
-    nw=$(sed -n 's/.*"newton_iterations": *\([0-9]*\).*/\1/p' "$o.json"); st=$(sed -n 's/^  "steps": *\([0-9]*\).*/\1/p' "$o.json")
+    nw=$(json_count "$o.json" newton_iterations); st=$(sed -n 's/^  "steps": *\([0-9]*\).*/\1/p' "$o.json")
     [ -n "$nw" ] && [ "$nw" = "$st" ] || err "sheet $ms np=$np: $nw Newton iterations in $st increments"
   done
   if [ $ms = consistent ]; then grep -q "mass: consistent" "$dir/sheet-consistent-1.log" || err "no 'mass: consistent' in the header"
