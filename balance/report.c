@@ -4,6 +4,7 @@
 #include "../src/error.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -30,6 +31,28 @@ double balance_cost_bound(const model *m, const balance_weights *w, int nparts)
   return lb / avg;
 }
 
+/* The notes printed under the table: a string that grows as they come (a report over many
+ * part counts or strategies can hold any number of them; no fixed buffer to overrun). */
+typedef struct { char *s; size_t len, cap; } report_text;
+
+static void report_text_add(report_text *t, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void report_text_add(report_text *t, const char *fmt, ...)
+{
+  va_list ap;
+  va_start(ap, fmt);
+  int k = vsnprintf(NULL, 0, fmt, ap);
+  va_end(ap);
+  if (k <= 0) return;
+  if (t->len + (size_t)k + 1 > t->cap) {
+    t->cap = 2 * (t->len + (size_t)k + 1);
+    t->s = ps_realloc(t->s, t->cap);
+  }
+  va_start(ap, fmt);
+  vsnprintf(t->s + t->len, t->cap - t->len, fmt, ap);
+  va_end(ap);
+  t->len += (size_t)k;
+}
+
 /* Split "a,b,c" or "all" into strategy names (validated against the table). */
 static int report_parse_strategies(const char *spec, const char **list, int cap, int *n)
 {
@@ -47,10 +70,12 @@ static int report_parse_strategies(const char *spec, const char **list, int cap,
     for (int i = 0; names[i]; i++)
       if (strlen(names[i]) == len && strncasecmp(names[i], p, len) == 0) k = i;
     if (k < 0) {
-      char known[256] = "";
-      for (int i = 0; names[i]; i++) { strcat(known, i ? ", " : ""); strcat(known, names[i]); }
-      return ps_error(PS_EINPUT, "--strategy: unknown strategy '%.*s' (known: %s, or all)",
-                      (int)len, p, known);
+      report_text known = {0};
+      for (int i = 0; names[i]; i++) report_text_add(&known, "%s%s", i ? ", " : "", names[i]);
+      int e = ps_error(PS_EINPUT, "--strategy: unknown strategy '%.*s' (known: %s, or all)",
+                       (int)(len > 64 ? 64 : len), p, known.s ? known.s : "");
+      free(known.s);
+      return e;
     }
     CHECK(*n < cap, PS_EINPUT, "--strategy: too many strategies");
     list[(*n)++] = names[k];
@@ -130,7 +155,8 @@ int balance_report(const model *m, const int *parts, int nparts_list, const char
     fprintf(out, "%-10s %5s %6s %6s %6s %6s %7s %9s %4s %9s  %-28s %7s\n", "strategy", "parts",
             "cost", "bound", "count", "nodes", "cut", "wcut", "nbrs", "bytes", "heaviest rank: type counts", "time");
   }
-  char notes[8192] = "", skipped_msg[2048] = "";
+  report_text notes = {0};
+  char skipped_msg[2048] = "";
   int skipped_code = 0;
   int *part = ps_malloc((size_t)m->nelem * sizeof *part);
   for (int si = 0; si < ns; si++)
@@ -148,13 +174,13 @@ int balance_report(const model *m, const int *parts, int nparts_list, const char
         skipped_code = s;
         snprintf(skipped_msg, sizeof skipped_msg, "%s", ps_errmsg());
         if (csv) fprintf(stderr, "parasol partition: %s\n", note);
-        else { strncat(notes, note, sizeof notes - strlen(notes) - 2); strcat(notes, "\n"); }
+        else report_text_add(&notes, "%s\n", note);
         continue;
       }
       snprintf(note, sizeof note, "%s", balance_note());
       balance_quality q;
       int qs = balance_quality_compute(m, part, P, w, &q);
-      if (qs) { free(part); return qs; }
+      if (qs) { free(part); free(notes.s); return qs; }
       long long mo = 0, mg = 0, tg = 0;
       for (int p = 0; p < P; p++) {
         if (q.part_owned[p] > mo) mo = q.part_owned[p];
@@ -171,22 +197,18 @@ int balance_report(const model *m, const int *parts, int nparts_list, const char
         report_csv_note(out, note);
         fputc('\n', out);
       } else {
-        char heavy[64] = "";
+        char heavy[ELEM_NTYPES * 24] = "";   /* "/" + at most 20 digits and a sign per type */
+        size_t hl = 0;
         for (int t = 0; t < ELEM_NTYPES; t++)
-          if (cnt[t]) {
-            char b[24];
-            snprintf(b, sizeof b, "%s%lld", heavy[0] ? "/" : "", q.max_counts[t]);
-            strcat(heavy, b);
+          if (cnt[t] && hl < sizeof heavy) {
+            int k = snprintf(heavy + hl, sizeof heavy - hl, "%s%lld", hl ? "/" : "", q.max_counts[t]);
+            if (k > 0) hl += (size_t)k;
           }
         fprintf(out, "%-10s %5d %6.3f %6.3f %6.3f %6.3f %7lld %9.3g %4d %9lld  %-28s %6.3fs%s\n",
                 list[si], P, q.cost_imbalance, bound, q.count_imbalance, q.node_imbalance,
                 q.edge_cut, q.weighted_edge_cut, q.max_neighbors, q.bytes_per_exchange, heavy, secs,
                 note[0] ? " *" : "");
-        if (note[0]) {
-          char line[2400];
-          snprintf(line, sizeof line, "* %s, %d parts: %s\n", list[si], P, note);
-          strncat(notes, line, sizeof notes - strlen(notes) - 1);
-        }
+        if (note[0]) report_text_add(&notes, "* %s, %d parts: %s\n", list[si], P, note);
       }
       balance_quality_destroy(&q);
       if (!csv && ns == 1 && nparts_list == 1) {
@@ -195,7 +217,8 @@ int balance_report(const model *m, const int *parts, int nparts_list, const char
       }
     }
   free(part);
-  if (!csv && notes[0]) fprintf(out, "\n%s", notes);
+  if (!csv && notes.len) fprintf(out, "\n%s", notes.s);
+  free(notes.s);
   if (!csv) {
     fprintf(out, "\nheaviest-rank counts are in type order:");
     for (int t = 0; t < ELEM_NTYPES; t++) if (cnt[t]) fprintf(out, " %s", report_type_names[t]);

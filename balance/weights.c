@@ -59,6 +59,34 @@ static double *weights_slot(balance_weights *w, int k)
   return w->cost + k;
 }
 
+/* A weights file is a few lines of text: its reader stops at the first byte that is not
+ * (a device such as /dev/zero, a binary file) and at a size no weights file reaches. */
+#define WEIGHTS_MAX_LINE 510
+#define WEIGHTS_MAX_BYTES (1L << 20)
+
+/* The next line of f into line (no newline): 1, or 0 at the end, or an error with
+ * path:line. *lineno counts lines, *nbytes the bytes read (a pipe has no size to ask). */
+static int weights_next_line(FILE *f, const char *path, char *line, int *lineno, long *nbytes)
+{
+  size_t n = 0;
+  int c = getc(f);
+  if (c == EOF) return 0;
+  (*lineno)++;
+  for (; c != EOF && c != '\n'; c = getc(f)) {
+    if (++*nbytes > WEIGHTS_MAX_BYTES)
+      return ps_error(PS_EINPUT, "%s:%d: larger than %ld bytes: not a weights file", path, *lineno, WEIGHTS_MAX_BYTES);
+    if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+      return ps_error(PS_EINPUT, "%s:%d: byte 0x%02x at column %zu: a weights file is plain text",
+                      path, *lineno, c, n + 1);
+    if (n == WEIGHTS_MAX_LINE)
+      return ps_error(PS_EINPUT, "%s:%d: line longer than %d characters", path, *lineno, WEIGHTS_MAX_LINE);
+    line[n++] = (char)c;
+  }
+  line[n] = '\0';
+  ++*nbytes;
+  return 1;
+}
+
 /* Format (one entry a line; '#' starts a comment; blank lines ignored):
  *     TYPE ns
  * TYPE one of weights_names, ns a positive number. Types not listed keep the built-in cost. */
@@ -73,10 +101,10 @@ int balance_weights_read(const char *path, balance_weights *w)
     if (!path && errno == ENOENT) return 0;   /* no cache yet: built-in defaults */
     return ps_error(PS_EINPUT, "%s: cannot read weights file: %s", p, strerror(errno));
   }
-  char line[512];
-  int lineno = 0, nset = 0;
-  while (fgets(line, sizeof line, f)) {
-    lineno++;
+  char line[WEIGHTS_MAX_LINE + 2];
+  int lineno = 0, nset = 0, st;
+  long nbytes = 0;
+  while ((st = weights_next_line(f, p, line, &lineno, &nbytes)) == 1) {
     char *hash = strchr(line, '#');
     if (hash) *hash = '\0';
     char name[64], extra[8];
@@ -98,6 +126,7 @@ int balance_weights_read(const char *path, balance_weights *w)
     nset++;
   }
   fclose(f);
+  if (st) return st;
   CHECK(nset > 0, PS_EINPUT, "%s: no weights in file", p);
   /* a long path is cut to fit: source is for messages only */
   snprintf(w->source, sizeof w->source, "%.*s", (int)sizeof w->source - 1, p);

@@ -1,5 +1,6 @@
-/* kernel.c: element type table (node counts, Gauss counts, Abaqus names). */
+/* kernel.c: element type table (node counts, Gauss counts, Abaqus names), unit vectors. */
 #include <ctype.h>
+#include <math.h>
 #include "kernel.h"
 
 static const struct { const char *name; int nnode, ngauss; } types[ELEM_NTYPES] = {
@@ -18,4 +19,17 @@ int kernel_type_from_name(const char *abaqus_name)
     if (!*a && !*b) return t;
   }
   return -1;
+}
+
+/* Divided by its largest component first, so that the squares neither underflow (1e-300,
+ * a subnormal 1e-320) nor overflow (1e200, 1e308 in every component). */
+int kernel_unit_vector(const real v[3], real out[3])
+{
+  real big = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+  out[0] = out[1] = out[2] = 0;
+  if (!(big > 0) || !isfinite(big)) return KERN_NONFINITE;
+  real w[3] = {v[0] / big, v[1] / big, v[2] / big};
+  real n = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  for (int c = 0; c < 3; c++) out[c] = w[c] / n;
+  return KERN_OK;
 }

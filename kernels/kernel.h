@@ -45,6 +45,9 @@ int kernel_nnode(int type);       /* 3, 4, 9, 2, 1 */
 int kernel_ngauss(int type);      /* membranes: 1, 4, 9; others 0 */
 const char *kernel_name(int type);/* "M3D3", ... */
 int kernel_type_from_name(const char *abaqus_name); /* -1 if unknown (case-insensitive) */
+/* v / |v| without under- or overflow for any finite v != 0 (KERN_OK); zero or not finite:
+ * out = 0, KERN_NONFINITE */
+int kernel_unit_vector(const real v[3], real out[3]);
 
 /* ---- membranes (M3D3, M3D4, M3D9), total Lagrangian SVK plane stress ---- */
 typedef struct {
@@ -137,6 +140,13 @@ typedef struct {
 const kernel_rule *kernel_rule_of(int type, int for_mass);
 /* Shape functions at any (xi, eta) of a membrane type: N[nn], dNxi[nn], dNeta[nn]. */
 void kernel_shape_at(int type, real xi, real eta, real *N, real *dNxi, real *dNeta);
+/* Reference geometry of one membrane element, scale-free (coordinates taken relative to
+ * node 1 over their largest difference). X[3n]. KERN_OK, or KERN_INVERTED with *where:
+ * 0 the element has no area (its mean normal g1 x g2 vanishes), g > 0 the Jacobian along
+ * that normal is not positive at Gauss point g (folded, or tiny against the element's
+ * size: 1e-8 of its longest node distance squared), -a it is negative at node a (a
+ * re-entrant corner). Not a membrane: KERN_OK. */
+int kernel_jacobian_check_elem(int type, const real *X, int *where);
 
 /* Plane-stress SVK law with optional tension-field wrinkling at one Gauss point.
  *   Ev[3] = (E11, E22, 2 E12) Green-Lagrange strain (engineering shear), local frame

@@ -1,6 +1,8 @@
 /* shape.c: membrane shape functions (T3, Q4, Q9 in Abaqus node order) and their Gauss tables. */
 #include "kernel.h"
 
+#include <math.h>
+
 /* Gauss abscissae: 2-point +-1/sqrt(3), 3-point 0, +-sqrt(3/5). */
 #define G2 0.57735026918962576451
 #define G3 0.77459666924148337704
@@ -81,4 +83,63 @@ void kernel_shape_at(int type, real xi, real eta, real *N, real *dNxi, real *dNe
     const real n[9] = {Q9N(xi, eta)}, dx[9] = {Q9DX(xi, eta)}, de[9] = {Q9DE(xi, eta)};
     for (int a = 0; a < 9; a++) { N[a] = n[a]; dNxi[a] = dx[a]; dNeta[a] = de[a]; }
   }
+}
+
+/* Normal g1 x g2 (g = dx/dxi, dx/deta) at one parametric point of coordinates y[3n]. */
+static void shape_normal_at(int type, int nn, const real *y, real xi, real eta, real n[3])
+{
+  real N[KERN_MAX_NODES], dx[KERN_MAX_NODES], de[KERN_MAX_NODES], g1[3] = {0, 0, 0}, g2[3] = {0, 0, 0};
+  kernel_shape_at(type, xi, eta, N, dx, de);
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) { g1[i] += dx[a] * y[3 * a + i]; g2[i] += de[a] * y[3 * a + i]; }
+  n[0] = g1[1] * g2[2] - g1[2] * g2[1];
+  n[1] = g1[2] * g2[0] - g1[0] * g2[2];
+  n[2] = g1[0] * g2[1] - g1[1] * g2[0];
+}
+
+int kernel_jacobian_check_elem(int type, const real *X, int *where)
+{
+  /* the nodes' parametric positions, Abaqus order (T3: corners; Q4: corners; Q9: corners,
+   * mid-sides, centre) */
+  static const real q_xi[9] = {-1, 1, 1, -1, 0, 1, 0, -1, 0}, q_eta[9] = {-1, -1, 1, 1, -1, 0, 1, 0, 0};
+  static const real t_xi[3] = {0, 1, 0}, t_eta[3] = {0, 0, 1};
+  const kernel_rule *r = kernel_rule_of(type, 0);
+  *where = 0;
+  if (!r) return KERN_OK;
+  const int nn = r->nn;
+  /* coordinates relative to node 1 over the largest difference: every product below is of
+   * numbers of order one, for a mesh in nanometres or in light years alike */
+  real L = 0, y[3 * KERN_MAX_NODES], h2 = 0;
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) L = fmax(L, fabs(X[3 * a + i] - X[i]));
+  if (!(L > 0) || !isfinite(L)) return KERN_INVERTED;
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) y[3 * a + i] = (X[3 * a + i] - X[i]) / L;
+  for (int a = 0; a < nn; a++)
+    for (int b = a + 1; b < nn; b++) {
+      real s = 0;
+      for (int i = 0; i < 3; i++) s += (y[3 * a + i] - y[3 * b + i]) * (y[3 * a + i] - y[3 * b + i]);
+      h2 = fmax(h2, s);
+    }
+  /* the element's normal: the Gauss-weighted mean of the point normals (2 x area x unit normal) */
+  real nref[3] = {0, 0, 0}, n[3];
+  for (int g = 0; g < r->ng; g++) {
+    shape_normal_at(type, nn, y, r->xi[g], r->eta[g], n);
+    for (int i = 0; i < 3; i++) nref[i] += r->w[g] * n[i];
+  }
+  real len = sqrt(nref[0] * nref[0] + nref[1] * nref[1] + nref[2] * nref[2]);
+  if (!(len > 1e-10 * h2)) return KERN_INVERTED;
+  for (int i = 0; i < 3; i++) nref[i] /= len;
+  /* the Jacobian along that normal: at the Gauss points it must be positive and not small
+   * against the element's own size (a fold: it changes sign inside), at the nodes positive
+   * (a re-entrant corner, an arrowhead quadrilateral: negative at that node) */
+  for (int g = 0; g < r->ng; g++) {
+    shape_normal_at(type, nn, y, r->xi[g], r->eta[g], n);
+    if (!(n[0] * nref[0] + n[1] * nref[1] + n[2] * nref[2] > 1e-8 * h2)) { *where = g + 1; return KERN_INVERTED; }
+  }
+  for (int a = 0; a < nn; a++) {
+    shape_normal_at(type, nn, y, type == ELEM_M3D3 ? t_xi[a] : q_xi[a], type == ELEM_M3D3 ? t_eta[a] : q_eta[a], n);
+    if (!(n[0] * nref[0] + n[1] * nref[1] + n[2] * nref[2] > 0)) { *where = -(a + 1); return KERN_INVERTED; }
+  }
+  return KERN_OK;
 }

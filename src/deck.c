@@ -384,7 +384,10 @@ static int elset_of(deck *d, const char *s, int *out)
 
 static step *cur_step(deck *d) { return &d->m->steps[d->m->nstep - 1]; }
 
-/* ---- geometry checks of one element (reference configuration) ---- */
+/* ---- geometry checks of one element (reference configuration) ----
+ * Scale-free: coordinates are taken relative to the first node over their largest
+ * difference before anything is squared, so a mesh in nanometres or 1e200 m is judged by
+ * its shape alone (squares of 1e-170 would underflow to "zero area"). */
 static real dist2(const real *a, const real *b)
 {
   real dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
@@ -403,24 +406,37 @@ static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
   if (type == ELEM_MASS) return 0;
   if (type == ELEM_T3D2) {
     const real *p = X + 3 * nd[0], *q = X + 3 * nd[1];
-    real L = sqrt(dist2(p, q));
-    real scale = sqrt(dist2(p, (real[3]){0, 0, 0})) + sqrt(dist2(q, (real[3]){0, 0, 0}));
+    real big = 0;
+    for (int i = 0; i < 3; i++) big = fmax(big, fmax(fabs(p[i]), fabs(q[i])));
+    real ps[3], qs[3];
+    for (int i = 0; i < 3; i++) { ps[i] = big > 0 ? p[i] / big : 0; qs[i] = big > 0 ? q[i] / big : 0; }
+    real L = sqrt(dist2(ps, qs));
+    real scale = sqrt(dist2(ps, (real[3]){0, 0, 0})) + sqrt(dist2(qs, (real[3]){0, 0, 0}));
     if (L <= 1e-13 * scale || L == 0)
       return ERR("element %lld has zero length: nodes %lld and %lld are at the same point",
                  (long long)id, (long long)d->m->node_id[nd[0]], (long long)d->m->node_id[nd[1]]);
     return 0;
   }
+  real y[3 * KERN_MAX_NODES], Xe[3 * KERN_MAX_NODES], L = 0;
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) {
+      Xe[3 * a + i] = X[3 * nd[a] + i];
+      L = fmax(L, fabs(Xe[3 * a + i] - Xe[i]));
+    }
+  if (!isfinite(L)) L = 0;   /* coordinates whose differences overflow: judged degenerate */
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) y[3 * a + i] = L > 0 ? (Xe[3 * a + i] - Xe[i]) / L : 0;
   real size2 = 0;
   for (int a = 0; a < nn; a++)
-    for (int b = a + 1; b < nn; b++) { real s = dist2(X + 3 * nd[a], X + 3 * nd[b]); if (s > size2) size2 = s; }
+    for (int b = a + 1; b < nn; b++) { real s = dist2(y + 3 * a, y + 3 * b); if (s > size2) size2 = s; }
   for (int a = 0; a < nn; a++)
     for (int b = a + 1; b < nn; b++)
-      if (dist2(X + 3 * nd[a], X + 3 * nd[b]) <= 1e-20 * size2 || size2 == 0)
+      if (dist2(y + 3 * a, y + 3 * b) <= 1e-20 * size2 || size2 == 0)
         return ERR("element %lld is degenerate: nodes %lld and %lld are at the same point",
                    (long long)id, (long long)d->m->node_id[nd[a]], (long long)d->m->node_id[nd[b]]);
   /* area vector: triangle (x2-x1)x(x3-x1); quadrilateral (x3-x1)x(x4-x2), both = 2 area */
-  const real *p0 = X + 3 * nd[0], *p1 = X + 3 * nd[1], *p2 = X + 3 * nd[2];
-  const real *p3 = type == ELEM_M3D3 ? p0 : X + 3 * nd[3];
+  const real *p0 = y, *p1 = y + 3, *p2 = y + 6;
+  const real *p3 = type == ELEM_M3D3 ? p0 : y + 9;
   real u[3], v[3];
   for (int i = 0; i < 3; i++) {
     u[i] = type == ELEM_M3D3 ? p1[i] - p0[i] : p2[i] - p0[i];
@@ -429,6 +445,19 @@ static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
   real c0 = u[1] * v[2] - u[2] * v[1], c1 = u[2] * v[0] - u[0] * v[2], c2 = u[0] * v[1] - u[1] * v[0];
   if (sqrt(c0 * c0 + c1 * c1 + c2 * c2) <= 1e-10 * size2)
     return ERR("element %lld has zero area: its corner nodes are collinear", (long long)id);
+  /* the Jacobian at every Gauss point and node: a fold or a re-entrant corner passes the
+   * area test above (one cross product of the diagonals) but gives wrong answers */
+  int where = 0;
+  if (kernel_jacobian_check_elem(type, Xe, &where) != KERN_OK) {
+    if (where > 0)
+      return ERR("element %lld is folded: its Jacobian is not positive at Gauss point %d (the node order "
+                 "crosses itself or a node lies on the wrong side; a %s lists its corners around the edge)",
+                 (long long)id, where, kernel_name(type));
+    if (where < 0)
+      return ERR("element %lld is not convex: its Jacobian is negative at node %lld (a re-entrant corner or a "
+                 "misplaced mid-side node)", (long long)id, (long long)d->m->node_id[nd[-where - 1]]);
+    return ERR("element %lld has zero area: its corner nodes are collinear", (long long)id);
+  }
   return 0;
 }
 
@@ -1309,7 +1338,15 @@ int deck_read(const char *path, model *m)
       buf = ps_realloc(buf, cap);
     }
     size_t got = fread(buf + len, 1, cap - len, f);
+    /* stop at the first byte no deck has (a NUL, a control character): the parser then
+     * reports it with its line, and /dev/zero or a binary file is not read to the end */
+    size_t bad_at = 0;
+    for (size_t i = len; i < len + got && !bad_at; i++) {
+      unsigned char c = (unsigned char)buf[i];
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) bad_at = i + 1;
+    }
     len += got;
+    if (bad_at) { len = bad_at; break; }
     if (got == 0) break;
   }
   int bad = ferror(f);

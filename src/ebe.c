@@ -552,9 +552,8 @@ void ebe_gravity(ebe_ctx *e, const set *s, gidx nelem_global, real g, const real
   decomp *d = e->d;
   unsigned char *mask = ps_calloc((size_t)nelem_global + 1, 1);
   for (gidx i = 0; i < s->n; i++) mask[s->idx[i]] = 1;
-  real nrm = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-  real un[3] = {0, 0, 0};
-  if (nrm > 0) for (int c = 0; c < 3; c++) un[c] = dir[c] / nrm;
+  real un[3];
+  kernel_unit_vector(dir, un);
   real *tmp = ps_malloc((size_t)(3 * d->nloc + 1) * sizeof(real));
   mass_corners(e, mask, g, un);
   gather_for_nodes(d, e->corner, tmp);

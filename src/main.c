@@ -54,23 +54,30 @@ static int cmd_partition(int argc, char **argv)
   }
   if (!deck) return ps_error(PS_EINPUT, "partition needs a deck file");
   if (!plist) return ps_error(PS_EINPUT, "partition needs --parts LIST (e.g. 2,4,8)");
-  int parts[256], np = 0;
+  /* as many entries as the list has (a list is at most one entry per two characters) */
+  size_t cap = strlen(plist) / 2 + 1;
+  int *parts = ps_malloc(cap * sizeof *parts), np = 0;
   for (const char *p = plist; *p;) {
     char *end;
     long x = strtol(p, &end, 10);
-    if (end == p || x < 1 || x > 1000000 || (*end && *end != ',') || np == 256)
-      return ps_error(PS_EINPUT, "partition: --parts wants a comma-separated list of positive integers, got '%s'", plist);
+    if (end == p || x < 1 || x > 1000000 || (*end && *end != ',') || (size_t)np == cap) {
+      free(parts);
+      return ps_error(PS_EINPUT, "partition: --parts wants a comma-separated list of integers in 1..1000000, got '%.200s%s'",
+                      plist, strlen(plist) > 200 ? "..." : "");
+    }
     parts[np++] = (int)x;
     p = *end ? end + 1 : end;
   }
-  if (rank_of() != 0) return PS_OK;
+  if (rank_of() != 0) { free(parts); return PS_OK; }
   model m;
-  CALL(deck_read(deck, &m));
+  int rs = deck_read(deck, &m);
+  if (rs) { free(parts); return rs; }
   balance_weights w;
   balance_weights_default(&w);
   int st = weights ? balance_weights_read(weights, &w) : PS_OK;
   if (!st) st = balance_report(&m, parts, np, strategies, csv, &w, stdout);
   model_destroy(&m);
+  free(parts);
   return st;
 }
 

@@ -54,13 +54,37 @@ static int ranks_on_node(MPI_Comm comm)
 }
 
 /* Every rank parses the same argv, so every rank reaches the same verdict. */
-static int parse_int(const char *opt, const char *v, int lo, int *out)
+static int parse_int_in(const char *opt, const char *v, int lo, int hi, int *out)
 {
   char *end;
   long x = v ? strtol(v, &end, 10) : 0;
-  if (!v || *v == '\0' || *end != '\0' || x < lo || x > 1000000000)
-    return ps_error(PS_EINPUT, "%s needs an integer >= %d, got '%s'", opt, lo, v ? v : "");
+  if (!v || *v == '\0' || *end != '\0' || x < lo || x > hi) {
+    if (hi < 1000000000)
+      return ps_error(PS_EINPUT, "%s needs an integer in %d..%d, got '%.40s'", opt, lo, hi, v ? v : "");
+    return ps_error(PS_EINPUT, "%s needs an integer >= %d, got '%.40s'", opt, lo, v ? v : "");
+  }
   *out = (int)x;
+  return PS_OK;
+}
+static int parse_int(const char *opt, const char *v, int lo, int *out)
+{
+  return parse_int_in(opt, v, lo, 1000000000, out);
+}
+
+/* --threads: OpenMP threads per rank; more than any node has cores is a typo, and the
+ * runtime would try to create them all */
+#define RUN_MAX_THREADS 4096
+/* --out: the output file names (history-SET.csv with an 80-character set name, frames/,
+ * checkpoint-NNNNNNNN.bin.tmp) are added to it in 1024-byte path buffers */
+#define RUN_MAX_OUT 900
+/* --timing-json, --restart, --weights: checked whole against the filesystem's limit */
+#define RUN_MAX_PATH 4000
+
+static int check_path_len(const char *opt, const char *v, size_t max)
+{
+  size_t n = strlen(v);
+  if (n == 0) return ps_error(PS_EINPUT, "%s needs a path, got an empty one", opt);
+  if (n > max) return ps_error(PS_EINPUT, "%s: the path has %zu characters; at most %zu", opt, n, max);
   return PS_OK;
 }
 
@@ -82,14 +106,14 @@ static int parse_run(int argc, char **argv, run_args *a)
   for (int i = 0; i < argc; i++) {
     const char *o = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
 #define NEEDV() do { if (!v) return ps_error(PS_EINPUT, "option %s needs a value", o); i++; } while (0)
-    if (!strcmp(o, "--out")) { NEEDV(); a->out = v; }
+    if (!strcmp(o, "--out")) { NEEDV(); CALL(check_path_len(o, v, RUN_MAX_OUT)); a->out = v; }
     else if (!strcmp(o, "--balance")) { NEEDV(); a->balance = v; }
-    else if (!strcmp(o, "--threads")) { NEEDV(); CALL(parse_int(o, v, 1, &a->threads)); }
+    else if (!strcmp(o, "--threads")) { NEEDV(); CALL(parse_int_in(o, v, 1, RUN_MAX_THREADS, &a->threads)); }
     else if (!strcmp(o, "--bind")) a->bind = 1;
-    else if (!strcmp(o, "--timing-json")) { NEEDV(); a->timing_json = v; }
+    else if (!strcmp(o, "--timing-json")) { NEEDV(); CALL(check_path_len(o, v, RUN_MAX_PATH)); a->timing_json = v; }
     else if (!strcmp(o, "--checkpoint-every")) { NEEDV(); CALL(parse_int(o, v, 1, &a->checkpoint_every)); }
-    else if (!strcmp(o, "--restart")) { NEEDV(); a->restart = v; }
-    else if (!strcmp(o, "--weights")) { NEEDV(); a->weights = v; }
+    else if (!strcmp(o, "--restart")) { NEEDV(); CALL(check_path_len(o, v, RUN_MAX_PATH)); a->restart = v; }
+    else if (!strcmp(o, "--weights")) { NEEDV(); CALL(check_path_len(o, v, RUN_MAX_PATH)); a->weights = v; }
     else if (!strcmp(o, "--quiet")) a->quiet = 1;
     else if (!strcmp(o, "--progress")) a->progress = 1;
     else if (!strcmp(o, "--forcing")) { NEEDV(); CALL(parse_enum(o, v, forcing_from_name, "fixed or ew", &a->forcing)); }
@@ -136,7 +160,8 @@ static void print_header(const model *m, const run_args *a, int pc, int fo, int 
   if (ms == MASS_CONSISTENT) printf("  mass: consistent (membranes and cables)\n");
   printf("  %s\n", topoline);
   if (bindnote[0]) printf("  %s\n", bindnote);
-  if (warn && warn[0]) printf("  warning: %s\n", warn);
+  /* topo_warning's text starts with "warning: " itself */
+  if (warn && warn[0]) printf("  %s%s\n", strncmp(warn, "warning:", 8) ? "warning: " : "", warn);
   printf("  model: %lld nodes, %lld elements (M3D3 %lld, M3D4 %lld, M3D9 %lld, T3D2 %lld, MASS %lld), %lld equations, %d step%s\n",
          (long long)m->nnode, (long long)m->nelem, (long long)cnt[0], (long long)cnt[1], (long long)cnt[2],
          (long long)cnt[3], (long long)cnt[4], 3 * (long long)m->nnode, m->nstep, m->nstep == 1 ? "" : "s");

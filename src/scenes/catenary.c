@@ -41,7 +41,7 @@ static double catenary_span(double H, int n, double le, double W)
   double s = 0;
   for (int i = 0; i < n; i++) {
     double V = W * (0.5 * (n - 1) - i);
-    s += le * H / sqrt(H * H + V * V);
+    s += le * (H / hypot(H, V));   /* hypot: no underflow of H^2 + V^2 for tiny chains */
   }
   return s;
 }
@@ -56,13 +56,27 @@ static int catenary_write(const double *v, FILE *out)
                     scene_fmt(b[0], L), scene_fmt(b[1], S));
   /* H of the inextensible chain by bisection (the span grows monotonically with H). */
   double lo = 0, hi = v[C_WEIGHT] * L;
-  while (catenary_span(hi, n, le, W) < S) hi *= 2;
+  for (int k = 0; k < 4200 && hi > 0 && isfinite(hi) && catenary_span(hi, n, le, W) < S; k++) hi *= 2;
   for (int it = 0; it < 400 && hi - lo > 1e-15 * hi; it++) {
     double m = 0.5 * (lo + hi);
     if (catenary_span(m, n, le, W) < S) lo = m; else hi = m;
   }
   const double H = 0.5 * (lo + hi);
   const double E = v[C_EA] / v[C_AREA], rho = v[C_WEIGHT] / (v[C_G] * v[C_AREA]);
+  /* options at the ends of the double range (a chain of 1e-170 m, a weight of 1e-300) must
+   * not reach the deck as nan or inf: check every number the deck will hold */
+  int finite = W > 0 && isfinite(W) && H > 0 && isfinite(H) && E > 0 && isfinite(E) && rho > 0 && isfinite(rho) &&
+               isfinite(v[C_STEPS] * v[C_DT]);
+  for (int i = 0; i < n && finite; i++) {
+    double V = W * (0.5 * (n - 1) - i), T = hypot(H, V);
+    double dx = le * (H / T), dz = le * (V / T);  /* ratios first: le * V underflows */
+    finite = isfinite(dx) && isfinite(dz) && (dx > 0 || dz != 0);
+  }
+  if (!finite)
+    return ps_error(PS_EINPUT, "gen catenary: these options give no representable chain (span %s m, length %s m, "
+                    "weight %s N/m, EA %s N, area %s m^2: a coordinate, the tension, E or the density is 0, inf or nan)",
+                    scene_fmt(b[0], S), scene_fmt(b[1], L), scene_fmt(b[2], v[C_WEIGHT]), scene_fmt(b[3], v[C_EA]),
+                    scene_fmt(b[4], v[C_AREA]));
 
   fprintf(out, "*HEADING\nparasol gen catenary: hanging chain, %d T3D2 tension-only cables, span %s m, length %s m\n",
           n, scene_fmt(b[0], S), scene_fmt(b[1], L));
@@ -76,9 +90,9 @@ static int catenary_write(const double *v, FILE *out)
   double x = 0, z = 0;
   scene_write_node(out, 1, 0, 0, 0);
   for (int i = 0; i < n; i++) {
-    double V = W * (0.5 * (n - 1) - i), T = sqrt(H * H + V * V);
-    x += le * H / T;
-    z -= le * V / T;
+    double V = W * (0.5 * (n - 1) - i), T = hypot(H, V);
+    x += le * (H / T);
+    z -= le * (V / T);
     if (i == n - 1) { x = S; z = 0; } /* symmetric: the bisection leaves only round-off here */
     scene_write_node(out, i + 2, x, 0, z);
   }
