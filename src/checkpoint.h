@@ -2,8 +2,16 @@
  *
  * OUT/checkpoint-NNNNNNNN.bin (N = increments completed in the whole run), the last two
  * kept. Rank 0 gathers the owned nodes' values and writes one file (temporary name,
- * fsync, rename); on restart every rank reads it and keeps its local nodes. A checkpoint
- * from another deck (model fingerprint) or another rank count is refused. */
+ * fsync, rename); on restart every rank reads it and keeps its local nodes.
+ *
+ * Layout (version 2, native byte order): ckpt_header, then nframe doubles (the frame
+ * times), then 12 doubles per global node (u, v, a, q). header.crc is the CRC-32C
+ * (Castagnoli) of the header with crc = 0, followed by the payload. A reader refuses,
+ * with a message: a file that is not a regular file of exactly header + payload bytes, a
+ * wrong magic or version, a checksum that differs, another deck (the fingerprint) or rank
+ * count, and any header field out of its range (step, inc <= total_inc, 0 <= t <= the
+ * step time, 0 < dt <= the step's increment bound, counters >= 0, nframe, nhist, each
+ * history size), non-finite frame times or state values. */
 #ifndef PARASOL_CHECKPOINT_H
 #define PARASOL_CHECKPOINT_H
 
@@ -25,7 +33,28 @@ typedef struct {
   long long hist_bytes[CKPT_MAX_HIST]; /* size of each history file of the step at that point */
 } ckpt_meta;
 
-/* Fingerprint of the model (geometry, connectivity, types, sections, steps). */
+#define CKPT_MAGIC 0x4b43504c4f534150ULL /* "PASOLPCK" */
+#define CKPT_VERSION 2                   /* 1: no checksum, no header_bytes */
+
+typedef struct {
+  unsigned long long magic, version, fingerprint;
+  long long nranks, nnode;
+  ckpt_meta meta;
+  unsigned long long payload_bytes;  /* 8 * (nframe + 12 nnode) */
+  unsigned int header_bytes;         /* sizeof(ckpt_header) */
+  unsigned int crc;                  /* CRC-32C of header (crc = 0) + payload */
+} ckpt_header;
+
+/* CRC-32C (Castagnoli, reflected polynomial 0x82F63B78) of p[n], continuing from crc
+ * (0 to start): checkpoint_crc32c(0, "123456789", 9) = 0xE3069283. */
+unsigned int checkpoint_crc32c(unsigned int crc, const void *p, size_t n);
+
+/* Fingerprint of what a restart must not change: geometry, connectivity, element types,
+ * prestress, materials, sections, sets used by them, model-level boundary conditions,
+ * initial velocities, amplitudes, and per step its kind, alpha, increment, time, boundary
+ * conditions, loads and output requests (*OUTPUT frequency, *NODE PRINT sets, their
+ * nodes, order and frequency), model-level output requests too. Solver options (*SOLVER
+ * and the command line) are not in it: a restart may change them. */
 unsigned long long checkpoint_fingerprint(const model *m);
 
 /* Collective. u, v, a: element mode (3*nloc); q: system mode (3*nown). frame_times[nframe]. */
