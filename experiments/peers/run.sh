@@ -28,6 +28,7 @@ AIRBAG_N=${AIRBAG_N:-10 20}; RANKS=${RANKS:-1 2}; FULL=${FULL:-0}; TO_AIRBAG_N=$
 [ "$FULL" = 1 ] && AIRBAG_N="$AIRBAG_N 50"
 OUT=${OUT:-$here/results}; PLOTS=${PLOTS:-$here}
 PEERS="python3 $here/peers.py"
+NPROC=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)   # GNU nproc honours OMP_NUM_THREADS
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
@@ -46,12 +47,13 @@ CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 CCXV=$(dpkg-query -W -f '${Version}' calculix-ccx 2>/dev/null || echo "?")
 CMD="HENCKY_N=\"$HENCKY_N\" CAT_N=\"$CAT_N\" CLASSIC_N=\"$CLASSIC_N\" AIRBAG_N=\"$AIRBAG_N\" TO_AIRBAG_N=\"$TO_AIRBAG_N\" RANKS=\"$RANKS\" sh experiments/peers/run.sh"
 START=$(date -u '+%F %T')
-{ echo "command: $CMD"; echo "machine: nproc $(nproc), $CPU"; echo "date: $START UTC"
-  echo "commit: $COMMIT"; echo "parasol: $PARASOL"; echo "ccx: calculix-ccx $CCXV ($(command -v ccx))"
+{ echo "command: $CMD"; echo "machine: nproc $NPROC, $CPU"; echo "date: $START UTC"
+  echo "commit: $COMMIT (git HEAD of the checkout; +uncommitted-src: src/ had uncommitted changes)"
+  echo "parasol: $PARASOL, built $(date -u -r "$PARASOL" '+%F %T') UTC"; echo "ccx: calculix-ccx $CCXV ($(command -v ccx))"
   echo "load at start: $(cat /proc/loadavg)"; } > "$OUT/run-info.txt"
 COLS="problem,program,variant,n,elements,ranks,increments,wall_s,cpu_s,value,ref,ref_kind,rel_error,status,load1"
 header() { # csv
-  { echo "# command: $CMD"; echo "# machine: nproc $(nproc), $CPU"; echo "# date: $START UTC"
+  { echo "# command: $CMD"; echo "# machine: nproc $NPROC, $CPU"; echo "# date: $START UTC"
     echo "# commit: $COMMIT; ccx: calculix-ccx $CCXV, OMP_NUM_THREADS=1; all runs under nice -n 19"
     echo "$COLS"; } > "$1"; }
 load1() { cut -d' ' -f1 /proc/loadavg; }
