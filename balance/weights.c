@@ -64,13 +64,13 @@ static double *weights_slot(balance_weights *w, int k)
 #define WEIGHTS_MAX_LINE 510
 #define WEIGHTS_MAX_BYTES (1L << 20)
 
-/* The next line of f into line (no newline): 1, or 0 at the end, or an error with
+/* The next line of f into line (no newline): 0, or -1 at the end, or an error (> 0) with
  * path:line. *lineno counts lines, *nbytes the bytes read (a pipe has no size to ask). */
 static int weights_next_line(FILE *f, const char *path, char *line, int *lineno, long *nbytes)
 {
   size_t n = 0;
   int c = getc(f);
-  if (c == EOF) return 0;
+  if (c == EOF) return -1;
   (*lineno)++;
   for (; c != EOF && c != '\n'; c = getc(f)) {
     if (++*nbytes > WEIGHTS_MAX_BYTES)
@@ -84,7 +84,7 @@ static int weights_next_line(FILE *f, const char *path, char *line, int *lineno,
   }
   line[n] = '\0';
   ++*nbytes;
-  return 1;
+  return 0;
 }
 
 /* Format (one entry a line; '#' starts a comment; blank lines ignored):
@@ -104,7 +104,7 @@ int balance_weights_read(const char *path, balance_weights *w)
   char line[WEIGHTS_MAX_LINE + 2];
   int lineno = 0, nset = 0, st;
   long nbytes = 0;
-  while ((st = weights_next_line(f, p, line, &lineno, &nbytes)) == 1) {
+  while ((st = weights_next_line(f, p, line, &lineno, &nbytes)) == 0) {
     char *hash = strchr(line, '#');
     if (hash) *hash = '\0';
     char name[64], extra[8];
@@ -126,7 +126,7 @@ int balance_weights_read(const char *path, balance_weights *w)
     nset++;
   }
   fclose(f);
-  if (st) return st;
+  if (st > 0) return st;
   CHECK(nset > 0, PS_EINPUT, "%s: no weights in file", p);
   /* a long path is cut to fit: source is for messages only */
   snprintf(w->source, sizeof w->source, "%.*s", (int)sizeof w->source - 1, p);
