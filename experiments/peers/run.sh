@@ -11,6 +11,7 @@
 #             with (--wrinkle 1) and without (--wrinkle 0) *NO COMPRESSION, ccx without (it has none)
 #   airbag:   the study's airbag, AIRBAG_N (FULL=1 adds N = 50, ~45 min of ccx); time and the
 #             settled top-centre height at 0.05 s, side by side
+# parasol is built from `git archive HEAD` in a temporary folder (~30 s; PARASOL=path to skip).
 # ccx runs each dynamic deck with parasol's fixed increments (`*DYNAMIC, DIRECT`) first and,
 # where that diverges, with automatic increments (dt0 = dt, dtmax = 10 dt): both rows are kept.
 # -> results/{hencky,catenary,classic,airbag}.csv (# lines: command, machine, date, commit),
@@ -22,7 +23,6 @@
 #   TO_AIRBAG_N="10"
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
-PARASOL=${PARASOL:-$root/build/parasol}
 HENCKY_N=${HENCKY_N:-4 8 16}; CAT_N=${CAT_N:-10 20 40}; CLASSIC_N=${CLASSIC_N:-6 10 16}
 AIRBAG_N=${AIRBAG_N:-10 20}; RANKS=${RANKS:-1 2}; FULL=${FULL:-0}; TO_AIRBAG_N=${TO_AIRBAG_N:-10}
 [ "$FULL" = 1 ] && AIRBAG_N="$AIRBAG_N 50"
@@ -32,7 +32,6 @@ NPROC=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)   # GNU nproc honours 
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE OMPI_MCA_mpi_yield_when_idle=1
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-[ -x "$PARASOL" ] || (cd "$root" && nice -n 19 make -j1 build/parasol)
 if ! command -v ccx >/dev/null 2>&1; then
   [ "$(id -u)" = 0 ] || { echo "run.sh: ccx missing; as root: apt-get install -y calculix-ccx" >&2; exit 1; }
   apt-get install -y calculix-ccx >/dev/null 2>&1 || { apt-get update >/dev/null && apt-get install -y calculix-ccx >/dev/null; }
@@ -40,15 +39,23 @@ fi
 [ -x /usr/bin/time ] || { [ "$(id -u)" = 0 ] && apt-get install -y time >/dev/null 2>&1; }
 mkdir -p "$OUT"; tmp=$(mktemp -d /tmp/peers.XXXXXX); trap 'rm -rf "$tmp"' EXIT
 
-COMMIT=$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)
-DIRTY=$(git -C "$root" status --porcelain -- src 2>/dev/null | head -1)
-[ -n "$DIRTY" ] && COMMIT="$COMMIT+uncommitted-src"
+# parasol: by default built here from the committed tree (git archive HEAD), so that neither
+# uncommitted edits in src/ nor a rebuild of build/parasol during the run change what is
+# measured; PARASOL=path uses that binary instead (its commit is then "given").
+if [ -z "${PARASOL:-}" ]; then
+  COMMIT=$(git -C "$root" rev-parse --short HEAD)
+  mkdir -p "$tmp/src" && git -C "$root" archive HEAD | tar -x -C "$tmp/src"
+  (cd "$tmp/src" && nice -n 19 make -j1 build/parasol > "$tmp/build.log" 2>&1) || { tail -20 "$tmp/build.log" >&2; exit 1; }
+  PARASOL=$tmp/src/build/parasol
+else
+  COMMIT="given binary $PARASOL, checkout at $(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+fi
 CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 CCXV=$(dpkg-query -W -f '${Version}' calculix-ccx 2>/dev/null || echo "?")
 CMD="HENCKY_N=\"$HENCKY_N\" CAT_N=\"$CAT_N\" CLASSIC_N=\"$CLASSIC_N\" AIRBAG_N=\"$AIRBAG_N\" TO_AIRBAG_N=\"$TO_AIRBAG_N\" RANKS=\"$RANKS\" sh experiments/peers/run.sh"
 START=$(date -u '+%F %T')
 { echo "command: $CMD"; echo "machine: nproc $NPROC, $CPU"; echo "date: $START UTC"
-  echo "commit: $COMMIT (git HEAD of the checkout; +uncommitted-src: src/ had uncommitted changes)"
+  echo "commit: $COMMIT (parasol built from git archive of this commit unless PARASOL was given)"
   echo "parasol: $PARASOL, built $(date -u -r "$PARASOL" '+%F %T') UTC"; echo "ccx: calculix-ccx $CCXV ($(command -v ccx))"
   echo "load at start: $(cat /proc/loadavg)"; } > "$OUT/run-info.txt"
 COLS="problem,program,variant,n,elements,ranks,increments,wall_s,cpu_s,value,ref,ref_kind,rel_error,status,load1"
