@@ -348,6 +348,15 @@ static int ckpt_load(const char *path, const model *m, int nranks, ckpt_header *
   return st;
 }
 
+int checkpoint_load(const char *path, const model *m, int nranks, ckpt_meta *meta, real **frame_times,
+                    real **vals)
+{
+  ckpt_header h;
+  CALL(ckpt_load(path, m, nranks, &h, frame_times, vals));
+  *meta = h.meta;
+  return PS_OK;
+}
+
 int checkpoint_read(MPI_Comm comm, const char *path, const model *m, const decomp *d,
                     ckpt_meta *meta, real **frame_times, real *u, real *v, real *a, real *q)
 {

@@ -61,6 +61,11 @@ unsigned long long checkpoint_fingerprint(const model *m);
 int checkpoint_write(MPI_Comm comm, const char *outdir, const model *m, const decomp *d,
                      const ckpt_meta *meta, const real *frame_times, const real *u, const real *v,
                      const real *a, const real *q, char *written, size_t nwritten);
+/* Rank-local, no MPI call: read and verify path as checkpoint_read does on every rank
+ * (for nranks ranks). On success *meta, *frame_times (nframe) and *vals (12 per global
+ * node: u, v, a, q) are filled, the two arrays malloc'ed; on failure both are NULL. */
+int checkpoint_load(const char *path, const model *m, int nranks, ckpt_meta *meta, real **frame_times,
+                    real **vals);
 /* Collective. Fills meta, *frame_times (malloc'ed, nframe entries) and the local values. */
 int checkpoint_read(MPI_Comm comm, const char *path, const model *m, const decomp *d,
                     ckpt_meta *meta, real **frame_times, real *u, real *v, real *a, real *q);
