@@ -20,11 +20,13 @@
 # Lagrange strain taken in tension only, no Poisson coupling), is also tried on the membranes as a
 # stand-in for wrinkling (classic: every n; airbag: TO_AIRBAG_N).
 #   HENCKY_N="4 8 16" CAT_N="10 20 40" CLASSIC_N="6 10 16" AIRBAG_N="10 20" RANKS="1 2" FULL=0
-#   TO_AIRBAG_N="10"
+#   TO_AIRBAG_N="10" PROBLEMS="hencky catenary classic airbag" (a subset rewrites only its CSVs)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
 HENCKY_N=${HENCKY_N:-4 8 16}; CAT_N=${CAT_N:-10 20 40}; CLASSIC_N=${CLASSIC_N:-6 10 16}
 AIRBAG_N=${AIRBAG_N:-10 20}; RANKS=${RANKS:-1 2}; FULL=${FULL:-0}; TO_AIRBAG_N=${TO_AIRBAG_N:-10}
+PROBLEMS=${PROBLEMS:-hencky catenary classic airbag}
+want() { case " $PROBLEMS " in *" $1 "*) return 0 ;; esac; return 1; }
 [ "$FULL" = 1 ] && AIRBAG_N="$AIRBAG_N 50"
 OUT=${OUT:-$here/results}; PLOTS=${PLOTS:-$here}
 PEERS="python3 $here/peers.py"
@@ -52,12 +54,12 @@ else
 fi
 CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 CCXV=$(dpkg-query -W -f '${Version}' calculix-ccx 2>/dev/null || echo "?")
-CMD="HENCKY_N=\"$HENCKY_N\" CAT_N=\"$CAT_N\" CLASSIC_N=\"$CLASSIC_N\" AIRBAG_N=\"$AIRBAG_N\" TO_AIRBAG_N=\"$TO_AIRBAG_N\" RANKS=\"$RANKS\" sh experiments/peers/run.sh"
+CMD="PROBLEMS=\"$PROBLEMS\" HENCKY_N=\"$HENCKY_N\" CAT_N=\"$CAT_N\" CLASSIC_N=\"$CLASSIC_N\" AIRBAG_N=\"$AIRBAG_N\" TO_AIRBAG_N=\"$TO_AIRBAG_N\" RANKS=\"$RANKS\" sh experiments/peers/run.sh"
 START=$(date -u '+%F %T')
-{ echo "command: $CMD"; echo "machine: nproc $NPROC, $CPU"; echo "date: $START UTC"
+{ echo; echo "command: $CMD"; echo "machine: nproc $NPROC, $CPU"; echo "date: $START UTC"
   echo "commit: $COMMIT (parasol built from git archive of this commit unless PARASOL was given)"
   echo "parasol: $PARASOL, built $(date -u -r "$PARASOL" '+%F %T') UTC"; echo "ccx: calculix-ccx $CCXV ($(command -v ccx))"
-  echo "load at start: $(cat /proc/loadavg)"; } > "$OUT/run-info.txt"
+  echo "load at start: $(cat /proc/loadavg)"; } >> "$OUT/run-info.txt"
 COLS="problem,program,variant,n,elements,ranks,increments,wall_s,cpu_s,value,ref,ref_kind,rel_error,status,load1"
 header() { # csv
   { echo "# command: $CMD"; echo "# machine: nproc $NPROC, $CPU"; echo "# date: $START UTC"
@@ -107,6 +109,7 @@ parval() { [ -s "$tmp/$1/history-$2.csv" ] && $PEERS hist "$tmp/$1/history-$2.cs
 elements() { sed -n 's/.*"elements": *\([0-9]*\).*/\1/p' "$tmp/$1.json" 2>/dev/null | head -1; }
 
 # ------------------------------------------------------------------ Hencky disc (static)
+if want hencky; then
 W0=$(awk 'BEGIN { printf "%.10g", 0.65344 * 0.1 * (10 * 0.1 / (1e8 * 1e-4)) ^ (1 / 3) }')
 CSV=$OUT/hencky.csv; header "$CSV"
 for n in $HENCKY_N; do
@@ -120,8 +123,10 @@ for n in $HENCKY_N; do
   row "$CSV" hencky ccx static "$n" "$(elements h$n-p1)" 1 "$res" "$(ccxval h$n-c CENTER | neg_u3)" "$W0" analytic
   echo "hencky n=$n done" >&2
 done
+fi
 
 # ------------------------------------------------------------------ catenary (dynamic, 20 s)
+if want catenary; then
 H_IRVINE=46.852985
 CSV=$OUT/catenary.csv; header "$CSV"
 chainH() { # file(.dat|.csv) set W n deck
@@ -140,8 +145,10 @@ for n in $CAT_N; do
   done
   echo "catenary n=$n done" >&2
 done
+fi
 
 # ------------------------------------------------------------------ classic quarter airbag (dynamic relaxation, 0.15 s)
+if want classic; then
 CSV=$OUT/classic.csv; header "$CSV"
 for n in $CLASSIC_N; do
   for w in 1 0; do
@@ -162,8 +169,10 @@ for n in $CLASSIC_N; do
   done
   echo "classic n=$n done" >&2
 done
+fi
 
 # ------------------------------------------------------------------ the study's airbag (0.05 s)
+if want airbag; then
 CSV=$OUT/airbag.csv; header "$CSV"
 for n in $AIRBAG_N; do
   for w in 1 0; do
@@ -190,11 +199,14 @@ for n in $AIRBAG_N; do
   done
   echo "airbag n=$n done" >&2
 done
+fi
+
 echo "end: $(date -u '+%F %T') UTC, load $(cat /proc/loadavg)" >> "$OUT/run-info.txt"
 
 # ------------------------------------------------------------------ plots: CPU time against error
 if command -v gnuplot >/dev/null 2>&1; then
   for p in hencky catenary classic; do
+    [ -s "$OUT/$p.csv" ] || continue
     grep -v '^#' "$OUT/$p.csv" | awk -F, 'NR > 1 && $13 != "" { k = $2 "-" $3 "-" $6 "r"; gsub(/[ ,()=]/, "_", k); print $13, $9 > ("'"$tmp"'/'"$p"'." k ".xy") }'
     plots=""
     for f in "$tmp/$p".*.xy; do
@@ -204,7 +216,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     done
     [ -n "$plots" ] && gnuplot -e "set terminal pngcairo size 800,560 noenhanced; set output '$PLOTS/$p.png'; set logscale xy; set xlabel 'relative error'; set ylabel 'CPU s (wall on an idle machine)'; set title '$p: parasol vs ccx 2.20 ($COMMIT)'; set key outside below; plot $plots" 2>/dev/null || true
   done
-  grep -v '^#' "$OUT/airbag.csv" | awk -F, 'NR > 1 && $9 != "" && $14 ~ /^ok/ { k = $2 "-" $3 "-" $6 "r"; gsub(/[ ,()=]/, "_", k); print $4, $9 > ("'"$tmp"'/airbag." k ".xy") }'
+  [ -s "$OUT/airbag.csv" ] && grep -v '^#' "$OUT/airbag.csv" | awk -F, 'NR > 1 && $9 != "" && $14 ~ /^ok/ { k = $2 "-" $3 "-" $6 "r"; gsub(/[ ,()=]/, "_", k); print $4, $9 > ("'"$tmp"'/airbag." k ".xy") }'
   plots=""
   for f in "$tmp"/airbag.*.xy; do
     [ -e "$f" ] || continue
@@ -213,4 +225,4 @@ if command -v gnuplot >/dev/null 2>&1; then
   done
   [ -n "$plots" ] && gnuplot -e "set terminal pngcairo size 800,560 noenhanced; set output '$PLOTS/airbag.png'; set logscale xy; set xlabel 'N (elements per sheet side)'; set ylabel 'CPU s'; set title 'study airbag, 0.05 s: parasol vs ccx 2.20 ($COMMIT)'; set key outside below; plot $plots" 2>/dev/null || true
 fi
-for p in hencky catenary classic airbag; do echo "== $p"; grep -v '^#' "$OUT/$p.csv" | column -s, -t; done
+for p in $PROBLEMS; do echo "== $p"; grep -v '^#' "$OUT/$p.csv" | column -s, -t; done
