@@ -251,9 +251,11 @@ static int ckpt_check_meta(const char *path, const model *m, const ckpt_meta *c,
     return ps_error(PS_EINPUT, "%s: corrupt checkpoint header: %s", path, why_); } while (0)
   if (c->step < 0 || c->step >= m->nstep) BAD("step %d, the deck has steps 1..%d", c->step + 1, m->nstep);
   const step *st = &m->steps[c->step];
-  const real T = st->total, dt_max = st->kind == STEP_DYNAMIC ? st->dt : st->total;
-  if (!(c->dt > 0) || !isfinite(c->dt) || c->dt > dt_max * (1 + 1e-9))
-    BAD("dt = %.17g is not in (0, %.17g] (step %d's largest increment)", c->dt, dt_max, c->step + 1);
+  /* no increment exceeds its step's time (the time loop's dt bound is the deck's increment
+   * today; automatic increments may raise it, never past the step) */
+  const real T = st->total;
+  if (!(c->dt > 0) || !isfinite(c->dt) || c->dt > T * (1 + 1e-9))
+    BAD("dt = %.17g is not in (0, %.17g] (step %d's time)", c->dt, T, c->step + 1);
   if (!isfinite(c->t) || c->t < 0 || c->t > T * (1 + 1e-9))
     BAD("t = %.17g is not in [0, %.17g] (step %d's time)", c->t, T, c->step + 1);
   if (c->total_inc < 0 || c->total_inc > (1LL << 50)) BAD("total_inc = %lld is not a count of increments", c->total_inc);

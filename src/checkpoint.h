@@ -10,7 +10,7 @@
  * with a message: a file that is not a regular file of exactly header + payload bytes, a
  * wrong magic or version, a checksum that differs, another deck (the fingerprint) or rank
  * count, and any header field out of its range (step, inc <= total_inc, 0 <= t <= the
- * step time, 0 < dt <= the step's increment bound, counters >= 0, nframe, nhist, each
+ * step time, 0 < dt <= the step time, counters >= 0, nframe, nhist, each
  * history size), non-finite frame times or state values. */
 #ifndef PARASOL_CHECKPOINT_H
 #define PARASOL_CHECKPOINT_H

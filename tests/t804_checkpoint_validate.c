@@ -4,7 +4,7 @@
  * header byte (checksum), and, resealed with a valid checksum so that only the range
  * checks stand between them and the time loop, dt = NaN, dt < 0, t = 1e9, nframe = 0,
  * a 1e8-byte history, total_inc = -5 (fired the kill test hook), inc > total_inc, 0 ranks,
- * step 8 of 1, 65 histories, a NaN displacement; a cut file, a wrong magic, version 1,
+ * step 8 of 1, 65 histories, a NaN displacement; a cut file, an empty one, a wrong magic, version 1,
  * /dev/zero; and the fingerprint: a changed E and a changed *NODE PRINT frequency are
  * "a different deck" (issue 24 item 6; all but the first two were accepted before). */
 /* NP: 1 */
@@ -129,8 +129,7 @@ int main(int argc, char **argv)
   CASE("0 ranks", offsetof(ckpt_header, nranks), long long, 0LL, "corrupt checkpoint header: 0 ranks");
   CASE("version 1", offsetof(ckpt_header, version), unsigned long long, 1ULL, "checkpoint version 1, this parasol reads 2");
   CASE("a NaN displacement", img_n - 12 * sizeof(double), double, NAN, "has a non-finite displacement");
-  refused("/dev/zero", NULL, 0, "", deck);   /* an empty file: not a checkpoint */
-  if (!strstr(ps_errmsg(), "is not a parasol checkpoint")) FAIL("an empty checkpoint: '%s'", ps_errmsg());
+  refused("an empty file", img, 0, "is not a parasol checkpoint", deck);
   ps_error_clear();
   if (ru_run(deck, "--out", out, "--quiet", "--threads", "1", "--restart", "/dev/zero", NULL) != PS_EINPUT ||
       !strstr(ps_errmsg(), "not a regular file"))
