@@ -66,15 +66,15 @@ static const keyword_def deck_keywords[] = {
   [K_AMPLITUDE] = {"AMPLITUDE", W_ANY, {"NAME"}},
   [K_STEP]      = {"STEP", W_MODEL, {"NLGEOM", "NAME"}},
   [K_ENDSTEP]   = {"END STEP", W_STEP, {0}},
-  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, {"ALPHA", "DIRECT!"}},
-  [K_STATIC]    = {"STATIC", W_STEP, {0}},
+  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, {"ALPHA", "DIRECT!", "ERROR TOL"}},
+  [K_STATIC]    = {"STATIC", W_STEP, {"DIRECT!"}},
   [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
                                      "PRECONDITIONER", "FORCING", "PREDICTOR", "PRODUCT",
                                      "GLOBALIZATION", "TANGENT", "MASS"}},
-  [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY"}},
-  [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY"}},
+  [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY", "TIME INTERVAL"}},
+  [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY", "TIME INTERVAL"}},
 };
 #define NKEYWORDS ((int)(sizeof deck_keywords / sizeof deck_keywords[0]))
 
@@ -462,6 +462,19 @@ static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
 }
 
 /* ---- data lines, one function per keyword ---- */
+/* x as the shortest of %.15g / %.16g / %.17g that reads back to the same double (messages
+ * show the value the deck gave, not a rounding that hides why it was refused). */
+typedef struct { char s[32]; } realtxt;
+static realtxt rtxt(real x)
+{
+  realtxt r;
+  for (int p = 15; p <= 17; p++) {
+    snprintf(r.s, sizeof r.s, "%.*g", p, x);
+    if (strtod(r.s, NULL) == x) break;
+  }
+  return r;
+}
+
 static int need_fields(deck *d, int lo, int hi, const char *form)
 {
   if (d->nfield < lo || d->nfield > hi)
@@ -797,23 +810,47 @@ static int data_amplitude(deck *d)
   return 0;
 }
 
+/* Data line of *DYNAMIC / *STATIC: dt, T[, dt_min[, dt_max]] (Abaqus's order); the bounds are
+ * for automatic increments only, so DIRECT takes two fields. */
 static int data_procedure(deck *d)
 {
   step *st = cur_step(d);
-  CALL(need_fields(d, 2, 2, d->kw == K_DYNAMIC ? "2: time increment, step time" : "2: initial increment, step time"));
+  CALL(need_fields(d, 2, st->direct ? 2 : 4,
+                   st->direct ? "2 with DIRECT: time increment, step time"
+                              : "2 to 4: initial increment, step time[, minimum increment[, maximum increment]]"));
   CALL(parse_real(d, d->field[0], "time increment", &st->dt));
   CALL(parse_real(d, d->field[1], "step time", &st->total));
-  if (st->dt <= 0) return ERR("time increment %g must be > 0", st->dt);
-  if (st->total <= 0) return ERR("step time %g must be > 0", st->total);
-  if (st->dt > st->total) return ERR("time increment %g exceeds the step time %g", st->dt, st->total);
+  if (st->dt <= 0) return ERR("time increment %s must be > 0", rtxt(st->dt).s);
+  if (st->total <= 0) return ERR("step time %s must be > 0", rtxt(st->total).s);
+  if (st->dt > st->total) return ERR("time increment %s exceeds the step time %s", rtxt(st->dt).s, rtxt(st->total).s);
+  if (d->nfield >= 3) {
+    CALL(parse_real(d, d->field[2], "minimum increment", &st->dt_min));
+    if (st->dt_min <= 0) return ERR("minimum increment %s must be > 0", rtxt(st->dt_min).s);
+    if (st->dt_min > st->dt)
+      return ERR("minimum increment %s exceeds the initial increment %s", rtxt(st->dt_min).s, rtxt(st->dt).s);
+  }
+  if (d->nfield >= 4) {
+    CALL(parse_real(d, d->field[3], "maximum increment", &st->dt_max));
+    if (st->dt_max < st->dt)
+      return ERR("maximum increment %s is below the initial increment %s", rtxt(st->dt_max).s, rtxt(st->dt).s);
+  }
   return 0;
 }
 
+/* Data line of *NODE PRINT: the variables, U (displacement) and RF (reaction force), each
+ * at most once, in any order; the file's columns follow in the order U, RF. */
 static int data_nodeprint(deck *d)
 {
-  CALL(need_fields(d, 1, 1, "1: U"));
-  if (strcasecmp(d->field[0], "U") != 0)
-    return ERR("*NODE PRINT variable '%.40s' is not supported; only U (displacement) is", d->field[0]);
+  model *m = d->m;
+  node_print *p = d->in_step ? &cur_step(d)->prints[cur_step(d)->nprint - 1] : &m->prints[m->nprint - 1];
+  int u = 0, rf = 0;
+  for (int f = 0; f < d->nfield; f++) {
+    int *w = strcasecmp(d->field[f], "U") == 0 ? &u : strcasecmp(d->field[f], "RF") == 0 ? &rf : NULL;
+    if (!w) return ERR("*NODE PRINT variable '%.40s' is not supported; use U (displacement) and RF (reaction force)",
+                       d->field[f]);
+    if ((*w)++) return ERR("*NODE PRINT variable %s is listed twice", d->field[f]);
+  }
+  p->u = u; p->rf = rf;
   return 0;
 }
 
@@ -874,7 +911,7 @@ static int block_end(deck *d)
     if (d->ndata != 1) {
       static const char *form[] = {[K_ELASTIC] = "E, nu", [K_DENSITY] = "density", [K_MEMSEC] = "thickness",
         [K_SOLSEC] = "area", [K_MASS] = "mass", [K_DYNAMIC] = "time increment, step time",
-        [K_STATIC] = "initial increment, step time", [K_NODEPRINT] = "U"};
+        [K_STATIC] = "initial increment, step time", [K_NODEPRINT] = "U, RF or both"};
       return derr(d, kl, "*%s needs exactly one data line (%s), found %d", kwname(d->kw), form[d->kw], d->ndata);
     }
     break;
@@ -1057,6 +1094,20 @@ static int param_enum(deck *d, const char *name, int (*from_name)(const char *),
   return 0;
 }
 
+/* FREQUENCY=n or TIME INTERVAL=x of *OUTPUT and *NODE PRINT (at most one; need: exactly one).
+ * *freq and *interval keep their values when neither is given. */
+static int param_every(deck *d, int need, int *freq, real *interval)
+{
+  const char *f = param_get(d, "FREQUENCY"), *t = param_get(d, "TIME INTERVAL");
+  if (f && t) return ERR("*%s takes FREQUENCY= or TIME INTERVAL=, not both", kwname(d->kw));
+  if (!f && !t) return need ? ERR("*%s needs FREQUENCY=n (every n increments) or TIME INTERVAL=x (every x of step time)", kwname(d->kw)) : 0;
+  if (f) return parse_int(d, f, "FREQUENCY", 1, INT_MAX, freq);
+  CALL(parse_real(d, t, "TIME INTERVAL", interval));
+  if (!(*interval > 0)) return ERR("TIME INTERVAL=%s must be > 0", rtxt(*interval).s);
+  *freq = 0;
+  return 0;
+}
+
 static int kw_solver(deck *d, solver_opts *o)
 {
   int g;
@@ -1186,10 +1237,18 @@ static int kw_begin(deck *d)
                                   st->line, st->kind == STEP_DYNAMIC ? "DYNAMIC" : "STATIC");
     st->kind = d->kw == K_DYNAMIC ? STEP_DYNAMIC : STEP_STATIC;
     st->alpha = 0;
+    st->direct = param_get(d, "DIRECT") != NULL;
     if (d->kw == K_DYNAMIC && (v = param_get(d, "ALPHA"))) {
       CALL(parse_real(d, v, "ALPHA", &st->alpha));
       if (st->alpha < -1.0 / 3.0 - 1e-12 || st->alpha > 0)
         return ERR("HHT ALPHA=%g must lie in [-1/3, 0]", st->alpha);
+    }
+    if (d->kw == K_DYNAMIC && (v = param_get(d, "ERROR TOL"))) {
+      if (st->direct)
+        return ERR("ERROR TOL sets the accuracy of automatic increments; DIRECT fixes them: give one or the other");
+      CALL(parse_real(d, v, "ERROR TOL", &st->err_tol));
+      if (!(st->err_tol > 0 && st->err_tol <= 1))
+        return ERR("ERROR TOL=%s must lie in (0, 1] (the local error per increment, relative)", rtxt(st->err_tol).s);
     }
     break;
   }
@@ -1202,18 +1261,20 @@ static int kw_begin(deck *d)
     CALL(kw_solver(d, d->in_step ? &cur_step(d)->solver : &m->solver));
     break;
   case K_OUTPUT: {
-    int f;
-    CALL(param_need(d, "FREQUENCY", &v));
-    CALL(parse_int(d, v, "FREQUENCY", 1, INT_MAX, &f));
-    if (d->in_step) cur_step(d)->output_freq = f; else m->output_freq = f;
+    int f = 0;
+    real iv = 0;
+    CALL(param_every(d, 1, &f, &iv));
+    if (d->in_step) { cur_step(d)->output_freq = f; cur_step(d)->output_interval = iv; }
+    else { m->output_freq = f; m->output_interval = iv; }
     break;
   }
   case K_NODEPRINT: {
-    node_print p = {-1, 1};
+    node_print p = {-1, 1, 0, 0, 1};
     CALL(param_need(d, "NSET", &v));
     if ((p.nset = model_find_nset(m, v)) < 0)
       return ERR("NSET=%.79s is not defined: no *NSET or *NODE, NSET= defines it", v);
-    CALL(param_intv(d, "FREQUENCY", 1, &p.freq));
+    CALL(param_every(d, 0, &p.freq, &p.interval));
+    if (p.interval > 0) p.freq = 0;
     node_print **list = d->in_step ? &cur_step(d)->prints : &m->prints;
     int *n = d->in_step ? &cur_step(d)->nprint : &m->nprint;
     PUSH(*list, *n);

@@ -93,6 +93,8 @@ typedef struct {
   real *gmres_work; size_t gmres_work_n;
   int newton_its_inc;
   real last_res;
+  real *rf;                    /* reaction forces at the accepted state (system mode; NULL: no RF print) */
+  FILE *inc_log;               /* rank 0: OUT/increments.csv, one row per attempted increment */
 } run_ctx;
 
 /* ---------- HHT algebra (hht.h) ---------- */
@@ -154,6 +156,26 @@ void hht_residual(const hht_params *p, lidx n, const real *F, const real *P, con
 void hht_nodal_diagonal(const hht_params *p, lidx n, const real *M, const real *C, real *Dg)
 {
   for (lidx i = 0; i < n; i++) Dg[i] = M[i] * p->ca + (1.0 + p->alpha) * p->cv * C[i];
+}
+
+real hht_local_error2(const hht_params *p, lidx n, const real *a0, const real *a1, const unsigned char *fixed)
+{
+  const real c = p->dt * p->dt * (p->beta - 1.0 / 6.0);
+  real s = 0;
+  for (lidx i = 0; i < n; i++) {
+    if (fixed && fixed[i]) continue;
+    const real e = c * (a1[i] - a0[i]);
+    s += e * e;
+  }
+  return s;
+}
+
+real hht_dt_factor(real r, int newton_its, int max_iter, int cut)
+{
+  real f = r > 0 ? 0.9 * pow(r, -1.0 / 3.0) : HHT_DT_GROW;
+  f = fmin(HHT_DT_GROW, fmax(HHT_DT_SHRINK, f));
+  if (cut || 2 * newton_its > max_iter) f = fmin(f, 1.0);
+  return f;
 }
 
 /* ---------- system-mode vector helpers (owned dofs, global reductions) ---------- */
@@ -334,9 +356,10 @@ static void step_setup(run_ctx *rc, int s)
 
 /* ---------- one Newton solve for the increment t0 -> t0+dt ---------- */
 
-enum { INC_OK = 0, INC_NEWTON = 1, INC_ELEMENT = 2, INC_NONFINITE = 3, INC_LINEAR = 4 };
+enum { INC_OK = 0, INC_NEWTON = 1, INC_ELEMENT = 2, INC_NONFINITE = 3, INC_LINEAR = 4, INC_ERROR = 5 };
 static const char *inc_reason[] = {"converged", "Newton did not converge", "an element inverted",
-                                   "NaN or Inf in the residual", "the AMG preconditioner failed"};
+                                   "NaN or Inf in the residual", "the AMG preconditioner failed",
+                                   "the local error estimate asks for an increment below the minimum"};
 
 /* kinematics of the iterate: a1, v1 from u1 (owned dofs) */
 static void kinematics(run_ctx *rc)
@@ -586,6 +609,14 @@ static int newton(run_ctx *rc, real t1, real ramp)
        * session put it at 0.1 tol after a stall that was the slack-stress jump, not the
        * polish: docs/THEORY.md) */
       eta = hht_ew_forcing(k, rn, rc->res_prev, rc->eta_prev, rc->so.gmres_tol, tol * ref);
+      /* residual inside the tolerance, correction test failing: the next correction is
+       * about eta times this one, so ask for what passes the test in one more iteration
+       * (a half-step alone took 5-8 iterations of ratio 0.5 on G12's soft fabric, where a
+       * residual of 1e-7 ref moves nodes by 1e-5 m) */
+      if (k > 0 && rn <= tol * ref && dun > 0) {
+        const real target = tol * fmax(incn, rc->disp_floor);
+        eta = fmax(rc->so.gmres_tol, fmin(eta, 0.25 * target / dun));
+      }
       rc->eta_prev = eta;
     }
     rc->res_prev = rn;
@@ -631,6 +662,33 @@ static int newton(run_ctx *rc, real t1, real ramp)
 }
 
 /* ---------- outputs ---------- */
+
+/* One row of OUT/increments.csv (rank 0; docs/OUTPUT.md): the attempt of increment inc of
+ * step s that ended at step time t1 with increment h, its Newton and GMRES iterations, the
+ * error ratio (automatic increments; 0 otherwise) and what became of it. */
+static void inc_log_row(run_ctx *rc, int s, long long inc, real t1, real h, real est, const char *status)
+{
+  if (!rc->inc_log) return;
+  fprintf(rc->inc_log, "%d,%lld,%.17g,%.17g,%d,%lld,%.17g,%s\n", s + 1, inc, t1, h, rc->newton_its_inc,
+          rc->gmres_its_inc, est, status);
+  fflush(rc->inc_log);
+}
+
+/* Reaction forces of the accepted state (u0, v0, a0 just taken from the increment; F and Pn
+ * of its last evaluation): what the supports apply to the structure,
+ * RF = M a + C v + R(u, v) - P(u, v, t) at the fixed dofs (statics: R - lambda P), so that the
+ * applied loads plus the reactions balance the inertia and damping forces. Free dofs: 0. With
+ * MASS=CONSISTENT the consistent part is that of the HHT-weighted velocity, as in the residual. */
+static void reaction_forces(run_ctx *rc)
+{
+  const real w = rc->dynamic ? 1.0 + rc->alpha : 1.0;
+  for (lidx i = 0; i < rc->n; i++) {
+    if (!rc->fixed[i]) { rc->rf[i] = 0.0; continue; }
+    real r = rc->F[i] / w - rc->Pn[i];
+    if (rc->dynamic) r += rc->M[i] * rc->a0[i] + rc->C[i] * rc->v0[i] + (rc->consistent ? rc->ml[i] : 0.0);
+    rc->rf[i] = r;
+  }
+}
 
 static int write_frame(run_ctx *rc, real time)
 {
@@ -735,7 +793,7 @@ static void initial_acceleration(run_ctx *rc, real t, real ramp)
   timing_stop(PH_INIT_ACCEL);
 }
 
-static void progress_line(run_ctx *rc, int s, long long inc, real t, real T, double t_start)
+static void progress_line(run_ctx *rc, int s, long long inc, real t, real T, real h, double t_start)
 {
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
@@ -743,8 +801,8 @@ static void progress_line(run_ctx *rc, int s, long long inc, real t, real T, dou
   double frac = T > 0 ? t / T : 1;
   double eta = frac > 0 ? el * (1 - frac) / frac : 0;
   /* on a terminal one line rewritten in place; with --progress one line per increment */
-  fprintf(stderr, "%sstep %d inc %lld  t=%.5g/%.5g  newton %d  gmres %lld  res %.2e  ETA %.0fs%s",
-          rc->o->progress == 2 ? "" : "\r", s + 1, inc, t, T, rc->newton_its_inc, rc->gmres_its_inc,
+  fprintf(stderr, "%sstep %d inc %lld  t=%.5g/%.5g  dt %.3g  newton %d  gmres %lld  res %.2e  ETA %.0fs%s",
+          rc->o->progress == 2 ? "" : "\r", s + 1, inc, t, T, h, rc->newton_its_inc, rc->gmres_its_inc,
           rc->last_res, eta, rc->o->progress == 2 ? "\n" : "   ");
 }
 
@@ -838,10 +896,18 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
 
   int err = 0;
   int want_out = 0;
-  for (int s = 0; s < m->nstep; s++) want_out |= (m->steps[s].output_freq ? m->steps[s].output_freq : m->output_freq) > 0;
+  for (int s = 0; s < m->nstep; s++)
+    want_out |= m->steps[s].output_freq > 0 || m->output_freq > 0 || m->steps[s].output_interval > 0 || m->output_interval > 0;
   for (int s = 0; s < m->nstep; s++) want_out |= m->steps[s].nprint + m->nprint > 0;
   want_out |= o->checkpoint_every > 0;
   if (want_out && (err = mkdir_p_all(rc, o->outdir)) != 0) goto done;
+  if (want_out && rc->rank == 0) {
+    /* the increment log: truncated by a fresh run, appended to by a restart */
+    char path[1100];
+    snprintf(path, sizeof path, "%s/increments.csv", o->outdir);
+    rc->inc_log = fopen(path, o->restart ? "a" : "w");
+    if (rc->inc_log && !o->restart) fprintf(rc->inc_log, "step,increment,time,dt,newton,gmres,error,status\n");
+  }
 
   /* --restart: the state, counters and output positions of the checkpoint */
   ckpt_meta rs;
@@ -880,6 +946,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     }
     rc->mass_ca = 0.0;
     int ofreq = st->output_freq ? st->output_freq : m->output_freq;
+    if (st->output_interval > 0) ofreq = 0;   /* the step's TIME INTERVAL overrides a model FREQUENCY */
+    const real oiv = ofreq > 0 ? 0.0 : (st->output_interval > 0 ? st->output_interval : m->output_interval);
     /* history: model-level and step-level requests */
     int np = st->nprint + m->nprint;
     node_print *pr = ps_malloc((size_t)(np + 1) * sizeof *pr);
@@ -893,16 +961,27 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
                      CKPT_MAX_HIST, np);
     if (!err) err = history_open(comm, m, d, pr, np, o->outdir, s > 0 || resuming, &rc->hist);
     free(pr);
-    if (!err && ofreq > 0 && rc->frame == 0) err = write_frame(rc, time_total);
+    if (!err && (ofreq > 0 || oiv > 0) && rc->frame == 0) err = write_frame(rc, time_total);
+    free(rc->rf);
+    rc->rf = !err && history_wants_rf(&rc->hist) ? vec(n) : NULL;
     timing_stop(PH_IO);
     if (err) break;
     /* the new step's loads apply from its start: Q0 and a0 from them (a resumed step has
      * them from the checkpoint) */
     if (rc->dynamic && !resuming) initial_acceleration(rc, 0.0, 1.0);
 
-    /* static increments may grow up to the step time (Abaqus's default maximum);
-     * dynamic ones back to the deck's increment */
-    real t = 0, T = st->total, dt = st->dt, dt_max = rc->dynamic ? st->dt : st->total;
+    /* Increments. DIRECT: the deck's increment, halved on a Newton failure and grown back to
+     * it after easy increments (static: up to the step time, Abaqus's default maximum). Without
+     * DIRECT, dynamic steps are automatic: the local error estimate sets each increment within
+     * [dt_min, dt_max], a Newton failure cuts it to a quarter, and increments land on the
+     * TIME INTERVAL output times (docs/THEORY.md "Automatic increments"). Static steps
+     * without DIRECT keep the easy-increment doubling, bounded by dt_min and dt_max. */
+    real dt_lo, dt_hi;
+    step_dt_bounds(st, &dt_lo, &dt_hi);
+    const int autodyn = rc->dynamic && !st->direct;
+    const real err_tol = st->err_tol > 0 ? st->err_tol : STEP_ERROR_TOL_DEFAULT;
+    real t = 0, T = st->total, dt = st->dt;
+    const real dt_max = st->direct ? st->dt : dt_hi;
     long long inc = 0;
     int easy = 0;
     if (resuming) {
@@ -911,9 +990,18 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       comm_localize(rc->t, rc->v0, 3);
       resuming = 0;
     }
+    real frame_next = history_next_time(t, oiv);
+    history_schedule(&rc->hist, t);
     while (t < T * (1 - 1e-12) && !err) {
       real h = fmin(dt, T - t);
-      int cut = 0, r;
+      const real h_plan = h;
+      if (autodyn) {   /* land on the next output time; a remainder under a tenth of h joins this one */
+        real tn = fmin(frame_next, history_next(&rc->hist));
+        if (tn < T && t + h > tn - 1e-12 * T) h = tn - t;
+        else if (T - (t + h) < 0.1 * h) h = T - t;
+      }
+      int cut = 0, rejected = 0, r;
+      real est = 0;
       for (;;) {
         rc->hp = hht_params_make(rc->alpha, h);
         rc->cv = rc->hp.cv;
@@ -928,13 +1016,39 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         timing_start(PH_CONVERGENCE);
         r = comm_allreduce_int_max(rc->t, r);
         timing_stop(PH_CONVERGENCE);
+        if (r == INC_OK && autodyn) {
+          /* the local error estimate, against the increment (or the model's scale at rest) */
+          timing_start(PH_CONVERGENCE);
+          real e2 = hht_local_error2(&rc->hp, n, rc->a0, rc->a1, rc->fixed);
+          for (lidx i = 0; i < n; i++) rc->gwork[i] = rc->fixed[i] ? 0.0 : rc->u1[i] - rc->u0[i];
+          real d2 = dot_local(rc->gwork, rc->gwork, n);
+          real red[2] = {e2, d2};
+          timing_start(PH_GMRES_REDUCE);
+          comm_allreduce_sum(rc->t, red, 2);
+          timing_stop(PH_GMRES_REDUCE);
+          timing_stop(PH_CONVERGENCE);
+          est = sqrt(red[0]) / (err_tol * fmax(sqrt(red[1]), rc->disp_floor));
+          if (est > 1.0) {
+            inc_log_row(rc, s, inc + 1, t + h, h, est, "rejected");
+            if (h <= dt_lo * (1 + 1e-9)) { r = INC_ERROR; break; }
+            /* rejected for accuracy: redo with the controller's increment (no trace in the outputs) */
+            rejected++;
+            timing_count(CNT_REJECTED, 1);
+            rc->kept_ok = 0;
+            h = fmax(dt_lo, h * hht_dt_factor(est, rc->newton_its_inc, rc->so.max_iter, 1));
+            if (rejected > 20) { r = INC_ERROR; break; }
+            continue;
+          }
+        }
         if (r == INC_OK) break;
+        inc_log_row(rc, s, inc + 1, t + h, h, 0.0, "cut-back");
         if (cut >= o->max_cutbacks) break;
+        if (!st->direct && h <= dt_lo * (1 + 1e-9)) break;   /* at the minimum increment */
         cut++;
         rc->kept_ok = 0;
         sum->cutbacks++;
         timing_count(CNT_CUTBACKS, 1);
-        h *= 0.5;
+        h = autodyn ? fmax(dt_lo, HHT_DT_SHRINK * h) : st->direct ? 0.5 * h : fmax(dt_lo, 0.5 * h);
         easy = 0;
       }
       if (r != INC_OK) {
@@ -946,7 +1060,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         int e2 = mkdir_p_all(rc, o->outdir);
         if (!e2) e2 = checkpoint_write(comm, o->outdir, m, d, &cm, rc->frame_times, rc->u0, rc->v0, rc->a0,
                                        rc->Q0, where, sizeof where);
-        if (!e2 && ofreq > 0) e2 = write_frame(rc, time_total + t);
+        if (!e2 && (ofreq > 0 || oiv > 0)) e2 = write_frame(rc, time_total + t);
         sum->failed_step = s;
         snprintf(sum->reason, sizeof sum->reason,
                  "step %d at t=%.6g: %s after %d cut-backs (increment %.3g); last converged state %s%s",
@@ -965,6 +1079,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         memcpy(rc->a0, rc->a1, (size_t)nl * sizeof(real));
       }
       timing_stop(PH_NEWMARK);
+      inc_log_row(rc, s, inc + 1, t + h, h, est, "accepted");
       t += h; inc++;
       sum->increments++;
       rc->inc_global = sum->increments;
@@ -978,13 +1093,22 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
        * rule would leave it at the cut increment for good); one iteration always counts,
        * or MAX ITER=1 would never grow back */
       if (cut == 0 && (4 * rc->newton_its_inc <= 3 * rc->so.max_iter || rc->newton_its_inc <= 1)) easy++; else easy = 0;
-      if (cut > 0) dt = h;
+      if (autodyn) {
+        const real f = hht_dt_factor(est, rc->newton_its_inc, rc->so.max_iter, cut > 0);
+        real next = h * f;
+        if (h < h_plan && cut == 0 && rejected == 0) next = fmax(next, h_plan * fmin(f, 1.0));   /* clipped to land on an output time */
+        dt = fmin(dt_hi, fmax(dt_lo, next));
+      } else if (cut > 0) dt = h;
       else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
       timing_start(PH_IO);
       /* the last increment of a step is always printed: with cut-backs the increment count
        * need not be a multiple of the frequency, and the final state must be there */
-      err = history_write(comm, m, &rc->hist, (int)inc, time_total + t, rc->u0, t >= T * (1 - 1e-12));
-      if (!err && ofreq > 0 && (inc % ofreq == 0)) {
+      const int last = t >= T * (1 - 1e-12);
+      if (rc->rf) reaction_forces(rc);
+      err = history_write(comm, m, &rc->hist, (int)inc, t, time_total + t, rc->u0, rc->rf, last);
+      const int frame_due = ofreq > 0 ? inc % ofreq == 0 : oiv > 0 && t >= frame_next - 1e-9 * oiv;
+      if (oiv > 0 && frame_due) frame_next = history_next_time(t, oiv);
+      if (!err && frame_due) {
         comm_localize(rc->t, rc->v0, 3);
         err = write_frame(rc, time_total + t);
       }
@@ -1008,7 +1132,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
           rc->last_its = -1;
         }
       }
-      if (o->progress && rc->rank == 0) progress_line(rc, s, inc, t, T, wall0);
+      if (o->progress && rc->rank == 0) progress_line(rc, s, inc, t, T, h, wall0);
       if (sum->increments == kill_after) raise(SIGKILL);
     }
     history_close(&rc->hist);
@@ -1023,7 +1147,8 @@ done:
   free(rc->u0); free(rc->v0); free(rc->a0); free(rc->u1); free(rc->v1); free(rc->a1);
   free(rc->F); free(rc->xl); free(rc->yl); free(rc->G); free(rc->du); free(rc->Q0); free(rc->Pn);
   free(rc->Dg); ebe_precond_free(&rc->pc); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
-  free(rc->zl); free(rc->ml);
+  free(rc->zl); free(rc->ml); free(rc->rf);
+  if (rc->inc_log) fclose(rc->inc_log);
   free(rc->cell_type); free(rc->cell_id); free(rc->cell_ptr); free(rc->cell_conn); free(rc->ws); free(rc->ps);
   free(rc->frame_times);
   free(rc->gmres_work);

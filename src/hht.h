@@ -36,4 +36,17 @@ void hht_residual(const hht_params *p, lidx n, const real *F, const real *P, con
 /* Diagonal (nodal) part of K_eff: M ca + (1+alpha) cv C. */
 void hht_nodal_diagonal(const hht_params *p, lidx n, const real *M, const real *C, real *Dg);
 
+/* Automatic increments (docs/THEORY.md "Automatic increments").
+ * Local error of the increment (Zienkiewicz-Xie): e = dt^2 (beta - 1/6) (a1 - a0), the
+ * difference between the Newmark displacement and a third-order Taylor one. Returns the
+ * local sum of e_i^2 over the dofs that are not fixed (the caller reduces over ranks). */
+real hht_local_error2(const hht_params *p, lidx n, const real *a0, const real *a1, const unsigned char *fixed);
+/* The increment's error ratio r = |e| / (tol max(|u1 - u0|, floor)) and the factor of the next
+ * increment: f = 0.9 r^(-1/3), within [HHT_DT_SHRINK, HHT_DT_GROW], and at most 1 after an
+ * increment whose Newton needed more than half of MAX ITER (max_iter) or that was cut back.
+ * r > 1 rejects the increment (the caller retries with dt f). r = 0 gives HHT_DT_GROW. */
+#define HHT_DT_GROW 2.0
+#define HHT_DT_SHRINK 0.25
+real hht_dt_factor(real r, int newton_its, int max_iter, int cut);
+
 #endif

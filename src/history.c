@@ -3,6 +3,7 @@
 #include "error.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -20,6 +21,8 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
     history_file *f = &h->f[k];
     const set *s = &m->nsets[prints[k].nset];
     f->nset = prints[k].nset; f->freq = prints[k].freq; f->nnode = s->n;
+    f->interval = prints[k].interval; f->next = history_next_time(0.0, f->interval);
+    f->u = prints[k].u; f->rf = prints[k].rf;
     snprintf(f->path, sizeof f->path, "%s/history-%s.csv", outdir, s->name);
     f->pos = ps_malloc((size_t)(s->n + 1) * sizeof *f->pos);
     f->lnode = ps_malloc((size_t)(s->n + 1) * sizeof *f->lnode);
@@ -27,11 +30,11 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
       lidx l = decomp_local(d, s->idx[i]);
       if (l >= 0 && l < d->nown) { f->pos[f->nmine] = (lidx)i; f->lnode[f->nmine++] = l; }
     }
-    f->sendbuf = ps_malloc((size_t)(3 * f->nmine + 1) * sizeof(real));
+    f->sendbuf = ps_malloc((size_t)(6 * f->nmine + 1) * sizeof(real));
     if (rank == 0) {
       f->counts = ps_malloc((size_t)nranks * sizeof(int));
       f->displs = ps_malloc((size_t)nranks * sizeof(int));
-      f->recvbuf = ps_malloc((size_t)(3 * s->n + 1) * sizeof(real));
+      f->recvbuf = ps_malloc((size_t)(6 * s->n + 1) * sizeof(real));
       f->recvpos = ps_malloc((size_t)(s->n + 1) * sizeof(int));
     }
     int mine = (int)f->nmine;
@@ -45,10 +48,10 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
     MPI_Gatherv(posi, mine, MPI_INT, f->recvpos, f->counts, f->displs, MPI_INT, 0, comm);
     free(posi);
     if (rank == 0) {
-      for (int r = 0; r < nranks; r++) { f->counts[r] *= 3; f->displs[r] *= 3; }
+      for (int r = 0; r < nranks; r++) { f->counts[r] *= 6; f->displs[r] *= 6; }
       f->fp = fopen(f->path, append ? "a" : "w");
       if (!f->fp) err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
-      else if (!append && fprintf(f->fp, "time,node,u1,u2,u3\n") < 0)
+      else if (!append && fprintf(f->fp, "time,node%s%s\n", f->u ? ",u1,u2,u3" : "", f->rf ? ",rf1,rf2,rf3" : "") < 0)
         err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
     }
   }
@@ -56,28 +59,62 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
   return err;
 }
 
-int history_write(MPI_Comm comm, const model *m, history *h, int inc, real t, const real *u, int force)
+real history_next_time(real t, real interval)
+{
+  if (!(interval > 0)) return HUGE_VAL;
+  return (floor(t / interval + 1e-9) + 1.0) * interval;
+}
+
+void history_schedule(history *h, real t)
+{
+  for (int k = 0; k < h->n; k++) h->f[k].next = history_next_time(t, h->f[k].interval);
+}
+
+real history_next(const history *h)
+{
+  real tn = HUGE_VAL;
+  for (int k = 0; k < h->n; k++) if (h->f[k].interval > 0) tn = fmin(tn, h->f[k].next);
+  return tn;
+}
+
+int history_wants_rf(const history *h)
+{
+  for (int k = 0; k < h->n; k++) if (h->f[k].rf) return 1;
+  return 0;
+}
+
+int history_write(MPI_Comm comm, const model *m, history *h, int inc, real ts, real t, const real *u,
+                  const real *rf, int force)
 {
   int rank;
   MPI_Comm_rank(comm, &rank);
   int err = 0;
   for (int k = 0; k < h->n; k++) {
     history_file *f = &h->f[k];
-    if (!force && inc % f->freq != 0) continue;
+    const int due = f->interval > 0 ? ts >= f->next - 1e-9 * f->interval : inc % f->freq == 0;
+    if (!force && !due) continue;
+    if (f->interval > 0) f->next = history_next_time(ts, f->interval);
     for (lidx i = 0; i < f->nmine; i++)
-      for (int c = 0; c < 3; c++) f->sendbuf[3 * i + c] = u[3 * f->lnode[i] + c];
-    MPI_Gatherv(f->sendbuf, 3 * (int)f->nmine, MPI_DOUBLE, f->recvbuf, f->counts, f->displs,
+      for (int c = 0; c < 3; c++) {
+        f->sendbuf[6 * i + c] = u[3 * f->lnode[i] + c];
+        f->sendbuf[6 * i + 3 + c] = rf ? rf[3 * f->lnode[i] + c] : 0.0;
+      }
+    MPI_Gatherv(f->sendbuf, 6 * (int)f->nmine, MPI_DOUBLE, f->recvbuf, f->counts, f->displs,
                 MPI_DOUBLE, 0, comm);
     if (rank != 0 || err) continue;
     /* place by set position: rows in set order */
-    real *row = ps_malloc((size_t)(3 * f->nnode + 1) * sizeof(real));
+    real *row = ps_malloc((size_t)(6 * f->nnode + 1) * sizeof(real));
     for (gidx i = 0; i < f->nnode; i++)
-      memcpy(row + 3 * f->recvpos[i], f->recvbuf + 3 * i, 3 * sizeof(real));
+      memcpy(row + 6 * f->recvpos[i], f->recvbuf + 6 * i, 6 * sizeof(real));
     const set *s = &m->nsets[f->nset];
-    for (gidx i = 0; i < f->nnode && !err; i++)
-      if (fprintf(f->fp, "%.17g,%lld,%.17g,%.17g,%.17g\n", t, (long long)m->node_id[s->idx[i]],
-                  row[3 * i], row[3 * i + 1], row[3 * i + 2]) < 0)
-        err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
+    for (gidx i = 0; i < f->nnode && !err; i++) {
+      const real *x = row + 6 * i;
+      int w = fprintf(f->fp, "%.17g,%lld", t, (long long)m->node_id[s->idx[i]]);
+      if (w >= 0 && f->u) w = fprintf(f->fp, ",%.17g,%.17g,%.17g", x[0], x[1], x[2]);
+      if (w >= 0 && f->rf) w = fprintf(f->fp, ",%.17g,%.17g,%.17g", x[3], x[4], x[5]);
+      if (w >= 0) w = fputc('\n', f->fp);
+      if (w < 0) err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
+    }
     if (!err && fflush(f->fp) != 0) err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
     free(row);
   }

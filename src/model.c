@@ -3,6 +3,7 @@
 #include "error.h"
 #include "../kernels/kernel.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -212,4 +213,12 @@ void model_type_counts(const model *m, gidx *counts)
 {
   for (int t = 0; t < ELEM_NTYPES; t++) counts[t] = 0;
   for (gidx e = 0; e < m->nelem; e++) counts[m->etype[e]]++;
+}
+
+void step_dt_bounds(const step *st, real *dt_min, real *dt_max)
+{
+  /* Abaqus's defaults: the smaller of the initial increment and 1e-5 of the step time; no
+   * maximum short of the step time */
+  *dt_min = st->dt_min > 0 ? st->dt_min : fmin(st->dt, 1e-5 * st->total);
+  *dt_max = st->dt_max > 0 ? fmin(st->dt_max, st->total) : st->total;
 }

@@ -136,7 +136,10 @@ typedef struct {
 
 typedef struct {
   int nset;       /* index into model.nsets */
-  int freq;       /* every freq steps (>= 1) */
+  int freq;       /* every freq increments (>= 1); 0 when interval is given */
+  real interval;  /* TIME INTERVAL=: print at multiples of it in step time (0: by freq) */
+  int rf;         /* the data line asks for RF (reaction forces) */
+  int u;          /* the data line asks for U (displacements) */
 } node_print;
 
 enum { STEP_DYNAMIC = 0, STEP_STATIC };
@@ -145,14 +148,27 @@ typedef struct {
   int kind;
   int line;                 /* deck line of *STEP */
   real alpha;               /* HHT alpha (dynamic), 0 = Newmark */
-  real dt, total;           /* time increment (initial for static), step time */
+  real dt, total;           /* time increment (initial for automatic increments), step time */
+  int direct;               /* DIRECT: fixed increments (cut back and grown back to dt only on
+                             * Newton failure); otherwise automatic increments */
+  real dt_min, dt_max;      /* automatic increments: bounds (3rd/4th data fields; 0: defaults,
+                             * step_dt_bounds) */
+  real err_tol;             /* *DYNAMIC, ERROR TOL=: local error tolerance of automatic increments
+                             * (0: STEP_ERROR_TOL_DEFAULT) */
   solver_opts solver;
   gidx nbc; bc *bcs;        /* expanded: one entry per node and dof */
   gidx ncload; cload *cloads;
   int ndload; dload *dloads;
-  int output_freq;          /* *OUTPUT, FREQUENCY=n; 0: no frames */
+  int output_freq;          /* *OUTPUT, FREQUENCY=n; 0: no frames (or by interval) */
+  real output_interval;     /* *OUTPUT, TIME INTERVAL=x (0: by frequency) */
   int nprint; node_print *prints;
 } step;
+
+/* Local error tolerance of automatic dynamic increments (docs/THEORY.md "Automatic increments") */
+#define STEP_ERROR_TOL_DEFAULT 1e-2
+/* The bounds of automatic increments in force for step st: dt_min (default min(dt, 1e-5 total)),
+ * dt_max (default total) */
+void step_dt_bounds(const step *st, real *dt_min, real *dt_max);
 
 typedef struct {
   char path[512];           /* the deck file, for messages */
@@ -179,6 +195,7 @@ typedef struct {
   gidx niv; bc *init_vel;   /* *INITIAL CONDITIONS, TYPE=VELOCITY (value = velocity) */
   solver_opts solver;       /* model-level *SOLVER */
   int output_freq;          /* model-level *OUTPUT (steps may override) */
+  real output_interval;     /* model-level *OUTPUT, TIME INTERVAL= */
   int nprint; node_print *prints; /* model-level *NODE PRINT */
 
   int nstep; step *steps;

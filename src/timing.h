@@ -47,6 +47,7 @@ typedef enum {
   CNT_DAMPED,          /* Newton solves with the Levenberg-Marquardt inertia weight (GLOBALIZATION=LM) */
   CNT_KEPT,            /* Newton solves with the element matrices of an earlier iterate (TANGENT=KEPT) */
   CNT_MATRIX_PASSES,   /* element passes that computed the element matrices (the others: forces only) */
+  CNT_REJECTED,        /* automatic increments redone because the local error estimate exceeded ERROR TOL */
   CNT_COUNT
 } count_id;
 

@@ -14,7 +14,7 @@ int main(int argc, char **argv)
              "*HEADING\nfree fall\n*NODE\n7, 1.0, 2.0, 3.0\n*ELEMENT, TYPE=MASS, ELSET=P\n1, 7\n"
              "*MASS, ELSET=P\n2.5\n*NSET, NSET=N\n7\n"
              "*INITIAL CONDITIONS, TYPE=VELOCITY\nN, 1, 0.5\n"
-             "*STEP\n*DYNAMIC, ALPHA=%g\n0.01, 1.0\n*DLOAD\nP, GRAV, 9.81, 0, 0, -1\n"
+             "*STEP\n*DYNAMIC, ALPHA=%g, DIRECT\n0.01, 1.0\n*DLOAD\nP, GRAV, 9.81, 0, 0, -1\n"
              "*NODE PRINT, NSET=N, FREQUENCY=1\nU\n*END STEP\n", alphas[ia]);
     snprintf(path, sizeof path, "%s/fall%d.inp", dir, ia);
     snprintf(out, sizeof out, "%s/out%d", dir, ia);

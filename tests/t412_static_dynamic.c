@@ -63,7 +63,7 @@ int main(int argc, char **argv)
   if (!(w > 0.02 && w < 0.03)) FAIL("exact deflection %g out of the expected range", w);
   double s1, s3, d1, d3;
   run_one(dir, "static", "*STATIC", "0.1, 1", 1, 1.0, &s1, &s3);
-  run_one(dir, "dynamic", "*DYNAMIC, ALPHA=-0.1", "1e-3, 0.3", 10, 0.3, &d1, &d3);
+  run_one(dir, "dynamic", "*DYNAMIC, ALPHA=-0.1, DIRECT", "1e-3, 0.3", 10, 0.3, &d1, &d3);
   if (fabs(-s3 - w) > 1e-8 * w) FAIL("static kink deflection %.17g, exact SVK %.17g (rel %.3g)", -s3, w, (-s3 - w) / w);
   if (fabs(d3 - s3) > 1e-8 * w) FAIL("dynamic settled u3 %.17g != static %.17g (rel %.3g)", d3, s3, (d3 - s3) / w);
   if (fabs(s1) > 1e-12 || fabs(d1) > 1e-12) FAIL("kink moved sideways: static u1 %g, dynamic u1 %g", s1, d1);

@@ -44,7 +44,7 @@ awk 'BEGIN {
   print "*NSET, NSET=TIP\n2\n*MATERIAL, NAME=STEEL\n*ELASTIC\n2e11, 0.3\n*DENSITY\n7800"
   print "*SOLID SECTION, ELSET=BAR, MATERIAL=STEEL\n1e-4\n*BOUNDARY\n1, 1, 3\n2, 2, 3"
   print "*INITIAL CONDITIONS, TYPE=VELOCITY\nTIP, 1, 0.01\n*STEP"
-  printf "*DYNAMIC, ALPHA=0\n%.17g, %.17g\n", dt, 1.2 * T * sqrt(1.5)
+  printf "*DYNAMIC, ALPHA=0, DIRECT\n%.17g, %.17g\n", dt, 1.2 * T * sqrt(1.5)
   print "*NODE PRINT, NSET=TIP, FREQUENCY=1\nU\n*END STEP" }' > "$dir/bar.inp"
 for ms in consistent lumped; do
   "$PARASOL" run "$dir/bar.inp" --out "$dir/bar-$ms" --quiet --mass $ms > "$dir/bar-$ms.log" 2>&1 ||
@@ -72,7 +72,7 @@ gen_sheet() { # MASS keyword value or empty
     print "*MEMBRANE SECTION, ELSET=SHEET, MATERIAL=FILM\n0.001\n*BOUNDARY\nEDGE, 1, 3"
     print "*INITIAL CONDITIONS, TYPE=STRESS\nSHEET, 1e4\n*INITIAL CONDITIONS, TYPE=VELOCITY"
     for (j = 1; j < n; j++) for (i = 1; i < n; i++) printf "%d, 3, %.17g\n", j*(n+1)+i+1, v*sin(pi*i/n)*sin(pi*j/n)
-    printf "*STEP\n*DYNAMIC, ALPHA=0\n%.17g, %.17g\n", dt, 0.8 * T
+    printf "*STEP\n*DYNAMIC, ALPHA=0, DIRECT\n%.17g, %.17g\n", dt, 0.8 * T
     if (MASS != "") printf "*SOLVER, MASS=%s\n", MASS
     print "*NODE PRINT, NSET=MID, FREQUENCY=1\nU\n*END STEP" }'
 }

@@ -19,7 +19,7 @@
 #include "scene_util.h"
 
 enum { A_N, A_SIDE, A_STEPS, A_DT, A_ALPHA, A_PRESSURE, A_RAMP, A_THICK, A_E, A_NU, A_RHO,
-       A_DAMP, A_WRINKLE, A_PRESTRESS, A_OUTFREQ, A_PRINT, A_NOPT };
+       A_DAMP, A_WRINKLE, A_PRESTRESS, A_OUTFREQ, A_PRINT, A_AUTO, A_ERRTOL, A_DTMAX, A_NOPT };
 
 static const scene_opt airbag_opts[A_NOPT] = {
     [A_N] = {"n", OPT_EVEN, 50, 2, 4000, 0, 0, "", "elements per sheet side (even: the mid-points are nodes)", NULL},
@@ -38,6 +38,9 @@ static const scene_opt airbag_opts[A_NOPT] = {
     [A_PRESTRESS] = {"prestress", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "Pa", "isotropic initial membrane stress (0: none)", NULL},
     [A_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
     [A_PRINT] = {"print", OPT_INT, 10, 0, 1e9, 0, 0, "", "history of nset CENTER every n steps (0: none)", NULL},
+    [A_AUTO] = {"auto", OPT_INT, 0, 0, 1, 0, 0, "", "1: automatic increments from --dt (histories every --print x --dt of time); 0: the study's fixed increments (DIRECT)", NULL},
+    [A_ERRTOL] = {"error-tol", OPT_REAL, 0, 0, 1, 0, 0, "", "with --auto 1: ERROR TOL of the increments (0: parasol's default)", NULL},
+    [A_DTMAX] = {"dt-max", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: largest increment (0: the step time)", NULL},
 };
 
 static int airbag_joined(int i, int j, int nx, int ny)
@@ -89,12 +92,12 @@ static int airbag_write(const double *v, FILE *out)
     if (T > r) fprintf(out, ", %s, 1", scene_fmt(b[1], T));
     fputc('\n', out);
   }
-  fprintf(out, "*STEP, NLGEOM\n*DYNAMIC, ALPHA=%s\n%s, %s\n", scene_fmt(b[0], v[A_ALPHA]),
-          scene_fmt(b[1], v[A_DT]), scene_fmt(b[2], T));
+  fprintf(out, "*STEP, NLGEOM\n");
+  scene_write_dynamic(out, v[A_ALPHA], v[A_DT], v[A_STEPS], (int)v[A_AUTO], v[A_ERRTOL], 0, v[A_DTMAX]);
   fprintf(out, "*DLOAD%s\nBAG, P, %s\n", v[A_RAMP] > 0 ? ", AMPLITUDE=RAMP" : "",
           scene_fmt(b[0], v[A_PRESSURE]));
   if (v[A_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[A_OUTFREQ]);
-  if (v[A_PRINT] > 0) fprintf(out, "*NODE PRINT, NSET=CENTER, FREQUENCY=%d\nU\n", (int)v[A_PRINT]);
+  if (v[A_PRINT] > 0) scene_write_print(out, "CENTER", (int)v[A_PRINT], v[A_DT], (int)v[A_AUTO]);
   fprintf(out, "*END STEP\n");
   scene_sheets_destroy(&s);
   return PS_OK;

@@ -124,8 +124,10 @@ static int classic_write(const double *v, FILE *out)
   if (st)
     fprintf(out, "*STEP, NLGEOM\n*STATIC\n%s, 1\n", scene_fmt(b[0], inc));
   else
-    fprintf(out, "*STEP, NLGEOM\n*DYNAMIC, ALPHA=%s\n%s, %s\n", scene_fmt(b[0], v[K_ALPHA]),
-            scene_fmt(b[1], v[K_DT]), scene_fmt(b[2], v[K_STEPS] * v[K_DT]));
+  {
+    fprintf(out, "*STEP, NLGEOM\n");
+    scene_write_dynamic(out, v[K_ALPHA], v[K_DT], v[K_STEPS], 0, 0, 0, 0);
+  }
   fprintf(out, "*DLOAD\nBAG, P, %s\n", scene_fmt(b[0], p));
   if (v[K_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[K_OUTFREQ]);
   if (v[K_PRINT] > 0) fprintf(out, "*NODE PRINT, NSET=CENTER, FREQUENCY=%d\nU\n", (int)v[K_PRINT]);

@@ -111,8 +111,8 @@ static int catenary_write(const double *v, FILE *out)
   fprintf(out, "*NO COMPRESSION\n*SOLID SECTION, ELSET=CHAIN, MATERIAL=CABLE\n%s\n",
           scene_fmt(b[0], v[C_AREA]));
   fprintf(out, "*BOUNDARY\nSUPPORTS, 1, 3\nINTERIOR, 2, 2\n");
-  fprintf(out, "*STEP, NLGEOM\n*DYNAMIC, ALPHA=%s\n%s, %s\n", scene_fmt(b[0], v[C_ALPHA]),
-          scene_fmt(b[1], v[C_DT]), scene_fmt(b[2], v[C_STEPS] * v[C_DT]));
+  fprintf(out, "*STEP, NLGEOM\n");
+  scene_write_dynamic(out, v[C_ALPHA], v[C_DT], v[C_STEPS], 0, 0, 0, 0);
   fprintf(out, "*DLOAD\nCHAIN, GRAV, %s, 0, 0, -1\n", scene_fmt(b[0], v[C_G]));
   if (v[C_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[C_OUTFREQ]);
   if (v[C_PRINT] > 0) fprintf(out, "*NODE PRINT, NSET=CHAIN, FREQUENCY=%d\nU\n", (int)v[C_PRINT]);

@@ -23,7 +23,7 @@
 
 enum { G_GORES, G_ACROSS, G_RADIAL, G_LINESEG, G_RADIUS, G_VENT, G_LINELEN, G_THICK, G_E, G_NU,
        G_RHO, G_AREA, G_PAYLOAD, G_G, G_PRESSURE, G_RAMP, G_HOLD, G_DRAG, G_AIR, G_DAMP,
-       G_STEPS, G_DT, G_ALPHA, G_OUTFREQ, G_PRINT, G_NOPT };
+       G_STEPS, G_DT, G_ALPHA, G_OUTFREQ, G_PRINT, G_AUTO, G_ERRTOL, G_DTMIN, G_DTMAX, G_NOPT };
 
 static const scene_opt g12_opts[G_NOPT] = {
     [G_GORES] = {"gores", OPT_INT, 64, 3, 100000, 0, 0, "", "gores (and suspension lines)", NULL},
@@ -51,6 +51,10 @@ static const scene_opt g12_opts[G_NOPT] = {
     [G_ALPHA] = {"alpha", OPT_REAL, -0.1, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha", NULL},
     [G_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
     [G_PRINT] = {"print", OPT_INT, 100, 0, 1e9, 0, 0, "", "history of nset MONITOR every n steps (0: none)", NULL},
+    [G_AUTO] = {"auto", OPT_INT, 1, 0, 1, 0, 0, "", "1: automatic increments from --dt over --steps x --dt (histories every --print x --dt of time); 0: the study's fixed increments (DIRECT)", NULL},
+    [G_ERRTOL] = {"error-tol", OPT_REAL, 0, 0, 1, 0, 0, "", "with --auto 1: ERROR TOL (0: parasol's default)", NULL},
+    [G_DTMIN] = {"dt-min", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: smallest increment (0: parasol's default)", NULL},
+    [G_DTMAX] = {"dt-max", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: largest increment (0: the step time)", NULL},
 };
 
 static int g12_write(const double *v, FILE *out)
@@ -168,8 +172,8 @@ static int g12_write(const double *v, FILE *out)
     if (T > v[G_RAMP]) fprintf(out, ", %s, 1", scene_fmt(b[1], T));
     fputc('\n', out);
   }
-  fprintf(out, "*STEP, NLGEOM\n*DYNAMIC, ALPHA=%s\n%s, %s\n", scene_fmt(b[0], v[G_ALPHA]),
-          scene_fmt(b[1], v[G_DT]), scene_fmt(b[2], T));
+  fprintf(out, "*STEP, NLGEOM\n");
+  scene_write_dynamic(out, v[G_ALPHA], v[G_DT], v[G_STEPS], (int)v[G_AUTO], v[G_ERRTOL], v[G_DTMIN], v[G_DTMAX]);
   fprintf(out, "*DLOAD%s\nCANOPY, P, %s\n", v[G_RAMP] > 0 ? ", AMPLITUDE=RAMP" : "",
           scene_fmt(b[0], v[G_PRESSURE]));
   {
@@ -180,7 +184,7 @@ static int g12_write(const double *v, FILE *out)
   if (drag > 0)
     fprintf(out, "*DLOAD\nLINES, DRAG, %s, 0, 0, %s\n", scene_fmt(b[0], drag), scene_fmt(b[1], air));
   if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
-  if (v[G_PRINT] > 0) fprintf(out, "*NODE PRINT, NSET=MONITOR, FREQUENCY=%d\nU\n", (int)v[G_PRINT]);
+  if (v[G_PRINT] > 0) scene_write_print(out, "MONITOR", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
   fprintf(out, "*END STEP\n");
   return PS_OK;
 }

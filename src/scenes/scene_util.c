@@ -274,3 +274,24 @@ void scene_sheets_write(const scene_sheets *s, FILE *out, const char *type, cons
       }
   }
 }
+
+void scene_write_dynamic(FILE *out, double alpha, double dt, double nsteps, int autoinc, double err_tol,
+                         double dt_min, double dt_max)
+{
+  char b[4][32];
+  fprintf(out, "*DYNAMIC, ALPHA=%s", scene_fmt(b[0], alpha));
+  if (!autoinc) fprintf(out, ", DIRECT");
+  else if (err_tol > 0) fprintf(out, ", ERROR TOL=%s", scene_fmt(b[0], err_tol));
+  fprintf(out, "\n%s, %s", scene_fmt(b[1], dt), scene_fmt(b[2], nsteps * dt));
+  if (autoinc && (dt_min > 0 || dt_max > 0)) {
+    fprintf(out, ", %s", scene_fmt(b[3], dt_min > 0 ? dt_min : fmin(dt, 1e-5 * nsteps * dt)));
+    if (dt_max > 0) fprintf(out, ", %s", scene_fmt(b[3], fmax(dt_max, dt)));
+  }
+  fputc('\n', out);
+}
+
+void scene_write_print(FILE *out, const char *nset, int every, double dt, int autoinc)
+{
+  if (autoinc) fprintf(out, "*NODE PRINT, NSET=%s, TIME INTERVAL=%.15g\nU\n", nset, every * dt);
+  else fprintf(out, "*NODE PRINT, NSET=%s, FREQUENCY=%d\nU\n", nset, every);
+}

@@ -56,6 +56,14 @@ int scene_bad_value(const scene_def *def, int i, double value);
 const char *scene_fmt(char *buf, double x);
 /* "id, x, y, z" */
 void scene_write_node(FILE *out, gidx id, double x, double y, double z);
+/* "*DYNAMIC, ALPHA=a[, DIRECT]" and its data line over nsteps of dt. autoinc = 0: DIRECT, fixed
+ * increments of dt; 1: automatic increments from dt (ERROR TOL=err_tol when > 0, maximum
+ * increment dt_max when > 0, minimum dt_min when > 0). */
+void scene_write_dynamic(FILE *out, double alpha, double dt, double nsteps, int autoinc, double err_tol,
+                         double dt_min, double dt_max);
+/* "*NODE PRINT, NSET=nset, ..." + "U": every `every` increments (fixed), or every `every` dt of
+ * step time (automatic increments: the same printed times). */
+void scene_write_print(FILE *out, const char *nset, int every, double dt, int autoinc);
 /* "id, n1, n2, ..." */
 void scene_write_elem(FILE *out, gidx id, const gidx *nodes, int nn);
 /* Data lines of an id list, 16 per line. */

@@ -1,0 +1,90 @@
+# t425_auto_increments: automatic increments (*DYNAMIC without DIRECT) on a one-dof oscillator
+# (a point mass on an elastic T3D2, axial motion, Newmark alpha = 0 so that every accepted
+# state is in equilibrium: a = -N(u)/m with the cable's own SVK law N = EA Eg l / L).
+#  - the error column of OUT/increments.csv equals the estimator's formula
+#    r = dt^2 (beta - 1/6) |a1 - a0| / (ERROR TOL max(|u1 - u0|, floor)), computed here from the
+#    history of u alone (floor = 1e-3 x bounding-box diagonal x sqrt(nodes));
+#  - every increment follows the controller: after an accepted one dt' = dt min(2, max(1/4,
+#    0.9 r^-1/3)) within [dt_min, dt_max]; after a rejected one (r > 1) the retry has that dt;
+#  - a start with too large an increment (0.004 s: r = 13) is rejected, and no output holds a rejected state:
+#    the history's times are exactly the accepted increments';
+#  - bad bounds are deck errors (the corpus has them); the same deck with DIRECT takes the
+#    deck's increment every time;
+#  - TIME INTERVAL histories of an automatic run land on the interval's multiples exactly.
+. tests/lib.sh
+deck() { # $1: *DYNAMIC line, $2: data line, $3: print line
+  cat <<EOF
+*NODE, NSET=ALL
+1, 0, 0, 0
+2, 1, 0, 0
+*ELEMENT, TYPE=T3D2, ELSET=BAR
+1, 1, 2
+*ELEMENT, TYPE=MASS, ELSET=TIP
+2, 2
+*NSET, NSET=END
+2
+*MATERIAL, NAME=STEEL
+*ELASTIC
+1e4, 0
+*SOLID SECTION, ELSET=BAR, MATERIAL=STEEL
+1
+*MASS, ELSET=TIP
+1
+*BOUNDARY
+1, 1, 3
+2, 2, 3
+*INITIAL CONDITIONS, TYPE=VELOCITY
+2, 1, 1
+*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-13
+*STEP
+$1
+$2
+$3
+U
+*END STEP
+EOF
+}
+TOL=1e-3
+deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL" "0.004, 0.2, 1e-6, 0.004" "*NODE PRINT, NSET=END, FREQUENCY=1" > "$T/a.inp"
+"$PARASOL" run "$T/a.inp" --quiet --out "$T/a" || fail "automatic run failed"
+L="$T/a/increments.csv"; H="$T/a/history-END.csv"
+head -n 1 "$L" | grep -qx "step,increment,time,dt,newton,gmres,error,status" || fail "increments.csv header: $(head -n 1 "$L")"
+grep -q ",rejected$" "$L" || fail "the 0.004 s start was not rejected"
+[ "$(grep -c ',accepted$' "$L")" -eq "$(($(wc -l < "$H") - 1))" ] || fail "history rows != accepted increments"
+# the history's times are the accepted times, in order (no rejected state written)
+grep ',accepted$' "$L" | cut -d, -f3 > "$T/acc"; tail -n +2 "$H" | cut -d, -f1 > "$T/hist"
+cmp -s "$T/acc" "$T/hist" || fail "history times differ from the accepted increments"
+# estimator and controller, row by row
+awk -F, -v tol=$TOL -v H="$H" '
+  BEGIN { L = 1; EA = 1e4; m = 1; floor = 1e-3 * 1 * sqrt(2); c = 0.25 - 1.0 / 6;
+          u[0] = 0; n = 0; getline line < H
+          while ((getline line < H) > 0) { split(line, f, ","); n++; u[n] = f[3] }
+          a[0] = 0 }   # at rest at x = L: a0 = 0
+  function acc(x,   l, Eg) { l = L + x; Eg = (l * l - L * L) / (2 * L * L); return -EA * Eg * l / L / m }
+  function fac(r,   f) { f = r > 0 ? 0.9 * r ^ (-1.0 / 3) : 2; if (f > 2) f = 2; if (f < 0.25) f = 0.25; return f }
+  function clampdt(x) { if (x > 0.004) x = 0.004; if (x < 1e-6) x = 1e-6; return x }
+  NR == 1 { next }
+  { t = $3; dt = $4; r = $7; st = $8 }
+  expect != "" && t < 0.2 * (1 - 1e-12) && dt < 0.2 - tprev - 1e-12 {
+    if (abs(dt - expect) > 1e-12 * expect) { printf "row %d: dt %.17g, controller %.17g\n", NR, dt, expect; bad = 1 } }
+  st == "accepted" {
+    k++; a1 = acc(u[k]); du = u[k] - u[k - 1]; if (du < 0) du = -du
+    d = a1 - a[k - 1]; if (d < 0) d = -d
+    re = dt * dt * c * d / (tol * (du > floor ? du : floor))
+    if (abs(re - r) > 2e-5 * re + 1e-12) { printf "row %d: error %.6e, formula %.6e\n", NR, r, re; bad = 1 }
+    a[k] = a1; tprev = t; expect = clampdt(dt * fac(r)) }
+  st == "rejected" { expect = clampdt(dt * fac(r)); if (fac(r) > 1) expect = dt }
+  function abs(x) { return x < 0 ? -x : x }
+  END { if (k < 20) { print "only " k " increments"; bad = 1 } exit bad }' "$L" || fail "estimator or controller"
+# DIRECT: the deck's increment, every increment
+deck "*DYNAMIC, ALPHA=0, DIRECT" "0.002, 0.2" "*NODE PRINT, NSET=END, FREQUENCY=1" > "$T/d.inp"
+"$PARASOL" run "$T/d.inp" --quiet --out "$T/d" || fail "DIRECT run failed"
+[ "$(grep -c ',accepted$' "$T/d/increments.csv")" -eq 100 ] || fail "DIRECT: expected 100 increments"
+awk -F, 'NR > 1 && (($4 - 0.002) ^ 2 > 1e-24 || $7 != 0) { exit 1 }' "$T/d/increments.csv" || fail "DIRECT: an increment other than 0.002"
+# TIME INTERVAL: rows at 0.025, 0.05, ..., 0.2 exactly (increments land on them)
+deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL" "1e-3, 0.2" "*NODE PRINT, NSET=END, TIME INTERVAL=0.025" > "$T/i.inp"
+"$PARASOL" run "$T/i.inp" --quiet --out "$T/i" || fail "TIME INTERVAL run failed"
+tail -n +2 "$T/i/history-END.csv" | cut -d, -f1 > "$T/it"
+awk '{ k = NR * 0.025; d = $1 - k; if (d < 0) d = -d; if (d > 1e-12) exit 1 } END { exit NR != 8 }' "$T/it" ||
+  fail "TIME INTERVAL rows: $(tr '\n' ' ' < "$T/it")"
+exit 0
