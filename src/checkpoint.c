@@ -65,7 +65,7 @@ static unsigned long long fnv_prints(unsigned long long h, const model *m, int n
 {
   FNV_VAL(h, n);
   for (int i = 0; i < n; i++) {
-    FNV_VAL(h, p[i].freq);
+    FNV_VAL(h, p[i].freq); FNV_VAL(h, p[i].interval); FNV_VAL(h, p[i].u); FNV_VAL(h, p[i].rf);
     if (p[i].nset >= 0 && p[i].nset < m->nnset) h = fnv_set(h, &m->nsets[p[i].nset]);
   }
   return h;
@@ -102,12 +102,13 @@ unsigned long long checkpoint_fingerprint(const model *m)
   }
   h = fnv_bcs(h, m->nbc, m->bcs);
   h = fnv_bcs(h, m->niv, m->init_vel);
-  FNV_VAL(h, m->output_freq);
+  FNV_VAL(h, m->output_freq); FNV_VAL(h, m->output_interval);
   h = fnv_prints(h, m, m->nprint, m->prints);
   FNV_VAL(h, m->nstep);
   for (int s = 0; s < m->nstep; s++) {
     const step *st = &m->steps[s];
     FNV_VAL(h, st->kind); FNV_VAL(h, st->alpha); FNV_VAL(h, st->dt); FNV_VAL(h, st->total);
+    FNV_VAL(h, st->direct); FNV_VAL(h, st->dt_min); FNV_VAL(h, st->dt_max); FNV_VAL(h, st->err_tol);
     h = fnv_bcs(h, st->nbc, st->bcs);
     FNV_VAL(h, st->ncload);
     for (gidx i = 0; i < st->ncload; i++) {
@@ -121,7 +122,7 @@ unsigned long long checkpoint_fingerprint(const model *m)
       h = fnv(h, l->dir, sizeof l->dir);
       if (l->elset >= 0 && l->elset < m->nelset) h = fnv_set(h, &m->elsets[l->elset]);
     }
-    FNV_VAL(h, st->output_freq);
+    FNV_VAL(h, st->output_freq); FNV_VAL(h, st->output_interval);
     h = fnv_prints(h, m, st->nprint, st->prints);
   }
   return h;
@@ -251,11 +252,12 @@ static int ckpt_check_meta(const char *path, const model *m, const ckpt_meta *c,
     return ps_error(PS_EINPUT, "%s: corrupt checkpoint header: %s", path, why_); } while (0)
   if (c->step < 0 || c->step >= m->nstep) BAD("step %d, the deck has steps 1..%d", c->step + 1, m->nstep);
   const step *st = &m->steps[c->step];
-  /* no increment exceeds its step's time (the time loop's dt bound is the deck's increment
-   * today; automatic increments may raise it, never past the step) */
-  const real T = st->total;
-  if (!(c->dt > 0) || !isfinite(c->dt) || c->dt > T * (1 + 1e-9))
-    BAD("dt = %.17g is not in (0, %.17g] (step %d's time)", c->dt, T, c->step + 1);
+  /* the increment's bound: the step time, or automatic increments' dt_max if larger */
+  real dt_lo, dt_hi;
+  step_dt_bounds(st, &dt_lo, &dt_hi);
+  const real T = st->total, dt_bound = fmax(T, dt_hi);
+  if (!(c->dt > 0) || !isfinite(c->dt) || c->dt > dt_bound * (1 + 1e-9))
+    BAD("dt = %.17g is not in (0, %.17g] (step %d's largest increment)", c->dt, dt_bound, c->step + 1);
   if (!isfinite(c->t) || c->t < 0 || c->t > T * (1 + 1e-9))
     BAD("t = %.17g is not in [0, %.17g] (step %d's time)", c->t, T, c->step + 1);
   if (c->total_inc < 0 || c->total_inc > (1LL << 50)) BAD("total_inc = %lld is not a count of increments", c->total_inc);
@@ -272,9 +274,9 @@ static int ckpt_check_meta(const char *path, const model *m, const ckpt_meta *c,
   const int np = m->nprint + st->nprint;
   if (c->nhist < 0 || c->nhist > CKPT_MAX_HIST || c->nhist > np)
     BAD("nhist = %d, step %d has %d *NODE PRINT request%s", c->nhist, c->step + 1, np, np == 1 ? "" : "s");
-  /* a row is at most ~125 characters (time, node id, three %.17g values): 160 per row, per
-   * node of the largest printed set, per increment, and a header line per step */
-  const double hmax = 256.0 + 64.0 * m->nstep + 160.0 * (double)(c->total_inc + 1) * (double)ckpt_max_print_nodes(m);
+  /* a row is at most ~200 characters (time, node id, u and rf: six %.17g values): 320 per
+   * row, per node of the largest printed set, per increment, and a header line per step */
+  const double hmax = 256.0 + 128.0 * m->nstep + 320.0 * (double)(c->total_inc + 1) * (double)ckpt_max_print_nodes(m);
   for (int k = 0; k < c->nhist; k++)
     if (c->hist_bytes[k] < 0 || (double)c->hist_bytes[k] > hmax)
       BAD("history %d size %lld is not in [0, %.0f]", k + 1, c->hist_bytes[k], hmax);

@@ -10,7 +10,7 @@
  * with a message: a file that is not a regular file of exactly header + payload bytes, a
  * wrong magic or version, a checksum that differs, another deck (the fingerprint) or rank
  * count, and any header field out of its range (step, inc <= total_inc, 0 <= t <= the
- * step time, 0 < dt <= the step time, counters >= 0, nframe, nhist, each
+ * step time, 0 < dt <= max(step time, dt_max), counters >= 0, nframe, nhist, each
  * history size), non-finite frame times or state values. */
 #ifndef PARASOL_CHECKPOINT_H
 #define PARASOL_CHECKPOINT_H
@@ -51,9 +51,10 @@ unsigned int checkpoint_crc32c(unsigned int crc, const void *p, size_t n);
 
 /* Fingerprint of what a restart must not change: geometry, connectivity, element types,
  * prestress, materials, sections, sets used by them, model-level boundary conditions,
- * initial velocities, amplitudes, and per step its kind, alpha, increment, time, boundary
- * conditions, loads and output requests (*OUTPUT frequency, *NODE PRINT sets, their
- * nodes, order and frequency), model-level output requests too. Solver options (*SOLVER
+ * initial velocities, amplitudes, and per step its kind, alpha, increment, time, DIRECT,
+ * increment bounds, ERROR TOL, boundary conditions, loads and output requests (*OUTPUT
+ * frequency or interval, *NODE PRINT sets, their nodes, order, frequency or interval and
+ * variables), model-level output requests too. Solver options (*SOLVER
  * and the command line) are not in it: a restart may change them. */
 unsigned long long checkpoint_fingerprint(const model *m);
 
