@@ -14,7 +14,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
 fail=0
 err() { echo "t423_backtrack: $*"; fail=1; }
-"$PARASOL" gen g12 --steps 10 --print 0 > "$dir/g.inp" || { echo "gen g12 failed"; exit 1; }
+"$PARASOL" gen g12 --steps 10 --print 0 --auto 0 > "$dir/g.inp" || { echo "gen g12 failed"; exit 1; }
 PARASOL_TRACE_NEWTON=1 timeout 120 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/g.inp" --out "$dir/o" \
   --quiet > "$dir/out" 2> "$dir/trace" || { err "run failed"; tail -5 "$dir/trace"; }
 r=$(awk '

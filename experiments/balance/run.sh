@@ -69,7 +69,7 @@ if [ "${MEASURE:-1}" = 1 ]; then
   MEASURE_STRATEGIES=${MEASURE_STRATEGIES:-block metis weighted multi calibrated rcb sfc}
   LATENCY=${LATENCY:-1.5e-6}; BANDWIDTH=${BANDWIDTH:-1e10}
   # shellcheck disable=SC2086
-  "$PARASOL" gen g12 ${MEASURE_ARGS:---steps 10} > "$OUT/g12-run.inp"
+  "$PARASOL" gen g12 ${MEASURE_ARGS:---steps 10 --auto 0} > "$OUT/g12-run.inp"
   wopt=""; [ -f "$OUT/weights.txt" ] && wopt="--weights $OUT/weights.txt"
   mrun() { # P strategy json
     if [ "$1" = 1 ]; then set -- "$@"; "$PARASOL" run "$OUT/g12-run.inp" --out "$OUT/.run" --threads 1 --balance "$2" $wopt --quiet --timing-json "$3"

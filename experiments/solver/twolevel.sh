@@ -21,7 +21,7 @@ mkdir -p "$OUT"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
-"$P" gen g12 --steps 10 > "$tmp/g12.inp"
+"$P" gen g12 --steps 10 --auto 0 > "$tmp/g12.inp"
 "$P" gen airbag --steps "$STEPS" --print 10 > "$tmp/airbag.inp"
 res="$OUT/twolevel-$FORCING-np$NP.txt"
 {

@@ -7,7 +7,7 @@
 #   SCENES=airbag AIRBAG_ARGS="--n 20 --steps 20" sh experiments/solver/whole.sh    # quick look
 #
 # Environment: SCENES ("airbag g12"), AIRBAG_ARGS ("" = the scene defaults: n 50, 500 steps),
-# G12_ARGS ("--steps 10"), PRECONDS ("jacobi bjacobi amg"), RANKS ("1 2"), FORCING ("ew"),
+# G12_ARGS ("--steps 10 --auto 0": the study's fixed increments), PRECONDS ("jacobi bjacobi amg"), RANKS ("1 2"), FORCING ("ew"),
 # TANGENT ("kept": Newton's matrices kept near convergence, as the seventh session measured),
 # PARASOL_COMMIT (the commit the binary was built from, for the rows), LIMIT (seconds of wall
 # per run, default 0 = none; a run cut by it is a row with
@@ -21,7 +21,7 @@ root=$(cd "$(dirname "$0")/../.." && pwd)
 . "$root/experiments/speedup/common.sh"
 SCENES=${SCENES:-airbag g12}
 AIRBAG_ARGS=${AIRBAG_ARGS:-}
-G12_ARGS=${G12_ARGS:---steps 10}
+G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
 PRECONDS=${PRECONDS:-jacobi bjacobi amg}
 RANKS=${RANKS:-1 2}
 FORCING=${FORCING:-ew}

@@ -6,7 +6,7 @@
 #    counted messages and bytes (see README.md for the exact formula).
 # Writes results/speedup-SCENE.csv, results/speedup.csv (all) and speedup-SCENE.png.
 #   SCENES="airbag g12"  RANKS="1 2 4 8 16 32 64 128"  LATENCY=1.5e-6 (s)  BANDWIDTH=1e10 (B/s)
-#   AIRBAG_ARGS="--n 50 --steps 500" (the study's airbag)  G12_ARGS="--steps 10" (the study's timing)
+#   AIRBAG_ARGS="--n 50 --steps 500" (the study's airbag)  G12_ARGS="--steps 10 --auto 0" (the study's timing, fixed increments)
 #   BALANCE=weighted  PRECOND=amg
 #   flags override the variables: --latency S --bandwidth B/s --ranks "1 2 4"
 set -eu
@@ -14,7 +14,7 @@ here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
 . "$root/experiments/speedup/common.sh"
 SCENES=${SCENES:-airbag g12}; RANKS=${RANKS:-1 2 4 8 16 32 64 128}
 LATENCY=${LATENCY:-1.5e-6}; BANDWIDTH=${BANDWIDTH:-1e10}
-AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 500}; G12_ARGS=${G12_ARGS:---steps 10}
+AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 500}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
 BALANCE=${BALANCE:-weighted}; PRECOND=${PRECOND:-amg}; OUT=${OUT:-$here/results}
 while [ $# -gt 0 ]; do
   case $1 in
