@@ -173,10 +173,10 @@ solver_opts model_solver_opts(const model *m, int s)
 {
   /* bjacobi: the fastest preconditioner measured on every scene (docs/EXPERIMENTS.md §7:
    * the study's airbag on 2 ranks 47.9 s, against 105.0 s with jacobi and 225.8 s with amg).
-   * The forcing stays fixed: Eisenstat-Walker is 2.6x faster on the airbag but stops each
-   * increment just inside NEWTON TOL, where the fixed tolerance overshoots by orders of
-   * magnitude (the settled catenary's end tensions then differ by 3e-5 instead of < 1e-9);
-   * decks and runs ask for it (FORCING=EW, --forcing ew).
+   * Eisenstat-Walker forcing: 2.6x faster on the airbag than GMRES TOL at every solve. It ends
+   * each increment inside NEWTON TOL rather than orders of magnitude below it, as the fixed
+   * tolerance does by accident: a deck that wants equilibrium to 1e-9 says NEWTON TOL=1e-9
+   * (t410's catenary does); FORCING=FIXED, --forcing fixed is the study's way.
    * The Newmark predictor (a1 = 0 as the first iterate) needs fewer Newton iterations than the
    * constant-acceleration Taylor one on every deck measured (the airbag: 1594 against 1839,
    * 43.2 s against 48.0 s on 2 ranks with EW; docs/EXPERIMENTS.md §7).
@@ -189,7 +189,7 @@ solver_opts model_solver_opts(const model *m, int s)
    * cut-backs with them on 1, 2 and 3 ranks (4/12/11 against 1/3/8, 40 steps — inside
    * FRESH's own spread, 3 to 27 with NEWTON TOL 0.9e-6 to 1.1e-6): like EW, decks and runs
    * ask for it (--tangent kept; the demo does; docs/THEORY.md). */
-  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_FIXED, PREDICT_NEWMARK,
+  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_EW, PREDICT_NEWMARK,
                            PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH, MASS_LUMPED};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o;

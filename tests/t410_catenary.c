@@ -16,6 +16,25 @@ int main(int argc, char **argv)
   snprintf(path, sizeof path, "%s/catenary.inp", dir);
   snprintf(out, sizeof out, "%s/out", dir);
   ru_gen_scene("catenary", path);
+  /* the 1e-8 agreement of the two ends asks for equilibrium well inside the default NEWTON TOL
+   * of 1e-6 (with the Eisenstat-Walker default an increment ends just inside it): the deck says
+   * so, as a verification deck should */
+  if (ru_rank() == 0) {
+    FILE *f = fopen(path, "r");
+    static char text[1 << 20];
+    size_t n = f ? fread(text, 1, sizeof text - 1, f) : 0;
+    if (f) fclose(f);
+    text[n] = 0;
+    char *st = strstr(text, "*STEP");
+    if (!st) FAIL("no *STEP in the catenary deck");
+    f = fopen(path, "w");
+    if (!f) FAIL("cannot rewrite %s", path);
+    fwrite(text, 1, (size_t)(st - text), f);
+    fputs("*SOLVER, NEWTON TOL=1e-9\n", f);
+    fputs(st, f);
+    fclose(f);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
 
   model m;
   if (deck_read(path, &m) != 0) FAIL("deck_read: %s", ps_errmsg());

@@ -28,10 +28,8 @@ fail=0
 err() { echo "t900_airbag_demo: $*"; fail=1; }
 
 "$PARASOL" gen airbag --n "$N" --steps "$STEPS" > "$dir/airbag.inp" || { echo "gen airbag failed"; exit 1; }
-# exactly what `make demo` runs: 2 ranks x 1 thread, block Jacobi, Eisenstat-Walker forcing,
-# Newton's matrices kept near convergence
-OMP_NUM_THREADS=1 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/airbag.inp" --out "$dir/out" \
-  --precond bjacobi --forcing ew --tangent kept > "$dir/log" 2>&1
+# exactly what `make demo` runs: 2 ranks x 1 thread, no solver options (the defaults)
+OMP_NUM_THREADS=1 mpirun --oversubscribe -np 2 "$PARASOL" run "$dir/airbag.inp" --out "$dir/out" > "$dir/log" 2>&1
 rc=$?
 [ $rc -eq 0 ] || { err "run exited $rc"; tail -5 "$dir/log"; exit 1; }
 inc=$(sed -n 's/^verification: \([0-9]*\) increments.*/\1/p' "$dir/log")
