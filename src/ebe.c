@@ -122,7 +122,7 @@ void ebe_destroy(ebe_ctx **ep)
     free(e->fscale[bi]); free(e->geo[bi]);
     if (e->dmass) free(e->dmass[bi]);
   }
-  free(e->fscale); free(e->geo); free(e->dmass);
+  free(e->fscale); free(e->geo); free(e->dmass); free(e->load_corner);
   free(e->pe); free(e->ce); free(e->cv); free(e->corner); free(e->corner9); free(e->thread_cpu);
   free(e);
   *ep = NULL;
@@ -369,6 +369,40 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
   gather_for_nodes(d, e->corner, F);
   timing_stop(PH_MAT_GATHER);
   timing_thread_cpu(e->nthreads, e->thread_cpu);
+  return worst;
+}
+
+int ebe_load_for_elems(ebe_ctx *e, const real *u, const real *v, real *P)
+{
+  decomp *d = e->d;
+  int worst = KERN_OK;
+  if (!e->load_corner) e->load_corner = ps_calloc(3 * (size_t)d->nslot + 1, sizeof(real));
+  for (int bi = 0; bi < d->nblock; bi++) {
+    elem_block *b = &d->blocks[bi];
+    real *corner = e->load_corner + 3 * (size_t)b->slot0;
+    const int nd = b->ndof;
+    memset(corner, 0, (size_t)b->nelem * nd * sizeof(real));
+    const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
+    if (b->type == ELEM_MASS || (b->type == ELEM_T3D2 ? !ce : !pe)) continue;
+#pragma omp parallel for schedule(static) reduction(max : worst) if (b->nelem >= EBE_OMP_MIN)
+    for (lidx i = 0; i < b->nelem; i++) {
+      real ue[KERN_MAX_DOF], ve[KERN_MAX_DOF];
+      const real *Xe = b->X + (size_t)i * nd;
+      real *f = corner + (size_t)i * nd;
+      int st = KERN_OK;
+      elem_local(b, i, u, ue);
+      if (b->type == ELEM_T3D2) {
+        if (ce[i] == 0.0) continue;
+        real vair[3] = {cv[3 * i] / ce[i], cv[3 * i + 1] / ce[i], cv[3 * i + 2] / ce[i]};
+        elem_local(b, i, v, ve);
+        st = drag_force_elem(Xe, ve, ce[i], vair, f, NULL);
+      } else if (pe[i] != 0.0) {
+        st = pressure_force_elem(b->type, Xe, ue, pe[i], f, NULL);
+      }
+      if (st > worst) worst = st;
+    }
+  }
+  gather_for_nodes(d, e->load_corner, P);
   return worst;
 }
 

@@ -38,6 +38,7 @@ typedef struct {
                            * nn x nn consistent mass minus its row sums (NULL: lumped only) */
   int consistent;         /* the passes with matrices add dmass (mass_ca + mass_cd d) */
   real mass_ca, mass_cd;
+  real *load_corner;      /* ebe_load_for_elems: corner slots of the element loads (allocated on first use) */
 } ebe_ctx;
 
 enum { EBE_CAPTURE_DIAG = 1, EBE_CAPTURE_BLOCKS = 2 };
@@ -87,6 +88,11 @@ void ebe_set_time(ebe_ctx *e, const model *m, real t, real ramp);
  * Returns KERN_OK or the worst kernel reason met on this rank. */
 int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real cv,
                         int want_K, real *F);
+/* The element loads alone at displacement u and velocity v (element mode): P = sum_e
+ * (Ppressure_e + Pdrag_e) at the magnitudes of the last ebe_set_time, gathered into P
+ * (element mode, partial at ghosts). For the energy balance; no matrices. Returns KERN_OK or
+ * the worst kernel reason. */
+int ebe_load_for_elems(ebe_ctx *e, const real *u, const real *v, real *P);
 /* Force scale of the last ebe_force_for_elems on this rank: sum over elements of
  * |R_e|^2 + |P_e|^2 (internal and element loads before they cancel), summed in element
  * order so it is the same for any thread count. Newton's reference force uses it. */

@@ -95,7 +95,14 @@ typedef struct {
   real last_res;
   real *rf;                    /* reaction forces at the accepted state (system mode; NULL: no RF print) */
   FILE *inc_log;               /* rank 0: OUT/increments.csv, one row per attempted increment */
+  FILE *energy_log;            /* rank 0: OUT/energy.csv, one row per accepted increment */
+  real *en_R, *en_P, *en_D;    /* energy balance: internal, applied and damping forces of the
+                                * last accepted state (system mode) */
+  real *en_Pe;                 /* element-mode scratch: the element loads */
+  real en_ke0, en_wint, en_wext, en_wdamp;  /* the step's start kinetic energy and the works so far */
 } run_ctx;
+
+static real *vec(lidx n) { return ps_calloc((size_t)n + 1, sizeof(real)); }
 
 /* ---------- HHT algebra (hht.h) ---------- */
 
@@ -663,6 +670,70 @@ static int newton(run_ctx *rc, real t1, real ramp)
 
 /* ---------- outputs ---------- */
 
+/* Energy balance (docs/OUTPUT.md, docs/THEORY.md). The forces of the current iterate u1, v1
+ * (its last evaluation: F, Pn at t1) split into internal R = F/w + P_elem, applied
+ * P = P_elem + Pn (pressure, drag, gravity, point loads) and damping D = C v1 (lumped).
+ * Collective. */
+static void energy_forces(run_ctx *rc, real *R, real *P, real *D)
+{
+  const real w = rc->dynamic ? 1.0 + rc->alpha : 1.0;
+  ebe_load_for_elems(rc->e, rc->u1, rc->v1, rc->en_Pe);
+  comm_globalize(rc->t, rc->en_Pe, 3);
+  for (lidx i = 0; i < rc->n; i++) {
+    P[i] = rc->en_Pe[i] + rc->Pn[i];
+    R[i] = rc->F[i] / w + rc->en_Pe[i];
+    D[i] = rc->dynamic ? rc->C[i] * rc->v1[i] : 0.0;
+  }
+}
+
+/* Step start: the forces of the converged state u0, v0 at step time 0 (Q0 holds R - P there). */
+static void energy_start(run_ctx *rc)
+{
+  if (!rc->energy_log && !rc->en_R) return;
+  if (!rc->en_R) { rc->en_R = vec(rc->n); rc->en_P = vec(rc->n); rc->en_D = vec(rc->n); rc->en_Pe = vec(rc->nl); }
+  ebe_load_for_elems(rc->e, rc->u0, rc->v0, rc->en_Pe);
+  comm_globalize(rc->t, rc->en_Pe, 3);
+  real ke = 0;
+  for (lidx i = 0; i < rc->n; i++) {
+    rc->en_P[i] = rc->en_Pe[i] + rc->Pn[i];
+    rc->en_R[i] = rc->Q0[i] + rc->en_P[i];
+    rc->en_D[i] = rc->dynamic ? rc->C[i] * rc->v0[i] : 0.0;
+    if (rc->dynamic) ke += 0.5 * rc->M[i] * rc->v0[i] * rc->v0[i];
+  }
+  comm_allreduce_sum(rc->t, &ke, 1);
+  rc->en_ke0 = ke;
+  rc->en_wint = rc->en_wext = rc->en_wdamp = 0;
+}
+
+/* An accepted increment u0 -> u1 (before the state is taken): the trapezoidal works of the
+ * three forces over u1 - u0 at the free dofs, the kinetic energy of v1, one row at time t. */
+static void energy_accept(run_ctx *rc, real t)
+{
+  if (!rc->en_R) return;
+  real *R1 = rc->gwork, *P1 = rc->du, *D1 = rc->G;   /* free after the increment converged */
+  energy_forces(rc, R1, P1, D1);
+  real s[4] = {0, 0, 0, 0};
+  for (lidx i = 0; i < rc->n; i++) {
+    if (rc->dynamic) s[3] += 0.5 * rc->M[i] * rc->v1[i] * rc->v1[i];
+    if (rc->fixed[i]) continue;
+    const real du = rc->u1[i] - rc->u0[i];
+    s[0] += 0.5 * (rc->en_R[i] + R1[i]) * du;
+    s[1] += 0.5 * (rc->en_P[i] + P1[i]) * du;
+    s[2] += 0.5 * (rc->en_D[i] + D1[i]) * du;
+  }
+  comm_allreduce_sum(rc->t, s, 4);
+  rc->en_wint += s[0]; rc->en_wext += s[1]; rc->en_wdamp += s[2];
+  memcpy(rc->en_R, R1, (size_t)rc->n * sizeof(real));
+  memcpy(rc->en_P, P1, (size_t)rc->n * sizeof(real));
+  memcpy(rc->en_D, D1, (size_t)rc->n * sizeof(real));
+  if (rc->energy_log) {
+    const real bal = s[3] + rc->en_wint + rc->en_wdamp - rc->en_wext - rc->en_ke0;
+    fprintf(rc->energy_log, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t, s[3], rc->en_wint, rc->en_wext,
+            rc->en_wdamp, bal);
+    fflush(rc->energy_log);
+  }
+}
+
 /* One row of OUT/increments.csv (rank 0; docs/OUTPUT.md): the attempt of increment inc of
  * step s that ended at step time t1 with increment h, its Newton and GMRES iterations, the
  * error ratio (automatic increments; 0 otherwise) and what became of it. */
@@ -762,7 +833,6 @@ static int mkdir_p_all(run_ctx *rc, const char *dir)
 
 /* ---------- the run ---------- */
 
-static real *vec(lidx n) { return ps_calloc((size_t)n + 1, sizeof(real)); }
 
 static void initial_acceleration(run_ctx *rc, real t, real ramp)
 {
@@ -907,6 +977,14 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     snprintf(path, sizeof path, "%s/increments.csv", o->outdir);
     rc->inc_log = fopen(path, o->restart ? "a" : "w");
     if (rc->inc_log && !o->restart) fprintf(rc->inc_log, "step,increment,time,dt,newton,gmres,error,status\n");
+    snprintf(path, sizeof path, "%s/energy.csv", o->outdir);
+    rc->energy_log = fopen(path, o->restart ? "a" : "w");
+    if (rc->energy_log && !o->restart) fprintf(rc->energy_log, "time,kinetic,internal,external,damping,balance\n");
+  }
+  {   /* every rank keeps the balance when rank 0 writes it */
+    int on = rc->energy_log != NULL;
+    MPI_Bcast(&on, 1, MPI_INT, 0, comm);
+    if (on) { rc->en_R = vec(n); rc->en_P = vec(n); rc->en_D = vec(n); rc->en_Pe = vec(nl); }
   }
 
   /* --restart: the state, counters and output positions of the checkpoint */
@@ -991,6 +1069,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       resuming = 0;
     }
     real frame_next = history_next_time(t, oiv);
+    energy_start(rc);
     history_schedule(&rc->hist, t);
     while (t < T * (1 - 1e-12) && !err) {
       real h = fmin(dt, T - t);
@@ -1070,6 +1149,9 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         break;
       }
       /* accept */
+      timing_start(PH_IO);
+      energy_accept(rc, time_total + t + h);
+      timing_stop(PH_IO);
       timing_start(PH_NEWMARK);
       const real w = 1.0 + rc->alpha;
       for (lidx i = 0; i < n; i++) rc->Q0[i] = rc->F[i] / w - rc->Pn[i];
@@ -1149,6 +1231,8 @@ done:
   free(rc->Dg); ebe_precond_free(&rc->pc); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
   free(rc->zl); free(rc->ml); free(rc->rf);
   if (rc->inc_log) fclose(rc->inc_log);
+  if (rc->energy_log) fclose(rc->energy_log);
+  free(rc->en_R); free(rc->en_P); free(rc->en_D); free(rc->en_Pe);
   free(rc->cell_type); free(rc->cell_id); free(rc->cell_ptr); free(rc->cell_conn); free(rc->ws); free(rc->ps);
   free(rc->frame_times);
   free(rc->gmres_work);

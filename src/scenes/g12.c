@@ -52,8 +52,8 @@ static const scene_opt g12_opts[G_NOPT] = {
     [G_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
     [G_PRINT] = {"print", OPT_INT, 100, 0, 1e9, 0, 0, "", "history of nset MONITOR every n steps (0: none)", NULL},
     [G_AUTO] = {"auto", OPT_INT, 1, 0, 1, 0, 0, "", "1: automatic increments from --dt over --steps x --dt (histories every --print x --dt of time); 0: the study's fixed increments (DIRECT)", NULL},
-    [G_ERRTOL] = {"error-tol", OPT_REAL, 0, 0, 1, 0, 0, "", "with --auto 1: ERROR TOL (0: parasol's default)", NULL},
-    [G_DTMIN] = {"dt-min", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: smallest increment (0: parasol's default)", NULL},
+    [G_ERRTOL] = {"error-tol", OPT_REAL, 0.05, 0, 1, 0, 0, "", "with --auto 1: ERROR TOL (0: parasol's default, 1e-2)", NULL},
+    [G_DTMIN] = {"dt-min", OPT_REAL, 1e-5, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: smallest increment (0: parasol's default)", NULL},
     [G_DTMAX] = {"dt-max", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: largest increment (0: the step time)", NULL},
 };
 
@@ -184,7 +184,11 @@ static int g12_write(const double *v, FILE *out)
   if (drag > 0)
     fprintf(out, "*DLOAD\nLINES, DRAG, %s, 0, 0, %s\n", scene_fmt(b[0], drag), scene_fmt(b[1], air));
   if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
-  if (v[G_PRINT] > 0) scene_write_print(out, "MONITOR", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
+  if (v[G_PRINT] > 0) {
+    scene_write_print(out, "MONITOR", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
+    /* the riser force: the confluence's reaction, every increment (the opening-shock curve) */
+    if (v[G_HOLD] > 0) fprintf(out, "*NODE PRINT, NSET=CONFLUENCE\nRF\n");
+  }
   fprintf(out, "*END STEP\n");
   return PS_OK;
 }
