@@ -484,13 +484,18 @@ static int newton(run_ctx *rc, real t1, real ramp)
   rc->newton_its_inc = 0;
   rc->gmres_its_inc = 0;
   real prev_rel = HUGE_VAL, step_frac = 1.0;
-  int lazy = 0, backtracks = 0;
+  int lazy = 0, backtracks = 0, trial = 0, after_trial = 0;
   for (int k = 0;; k++) {
     /* Close to convergence (the last relative residual within 100 tol) the next
      * evaluation is likely the last: compute forces only, and the element matrices only
      * if another iteration is needed. */
+    /* A halved step's trial, too, is evaluated forces only: most are rejected again, and the
+     * one that is taken gets its matrices next (the same iterate, lazy == 2), so the matrices
+     * are those of the same states as before, one matrix pass per halving saved. */
+    after_trial = lazy && after_trial;   /* this pass re-evaluates a taken trial with its matrices */
     if (lazy) lazy = 2;
-    else lazy = (k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled);
+    else { lazy = trial || (k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled); after_trial = trial && !((k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled)); }
+    trial = 0;
     if (lazy != 1) rc->kept_ok = 0;   /* the stored matrices are about to change */
     timing_start(PH_MATRICES);
     int st = residual(rc, lazy != 1);
@@ -532,6 +537,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
      * lazy == 2, the same iterate again with its matrices, already tested. */
     if (k > 0 && rn > 2.0 * prev_rel * ref && backtracks < 6 && lazy != 2) {
       lazy = 0;
+      trial = 1;
       if (backtracks == 0 && rc->so.globalization == GLOB_LM && rc->dynamic) rc->lm_mu = fmax(1.0, 4.0 * rc->lm_mu);
       backtracks++;
       step_frac *= 0.5;
@@ -542,7 +548,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
       k--;
       continue;
     }
-    if (backtracks == 0 && rc->lm_mu > 0) {   /* an accepted step: less damping */
+    if (backtracks == 0 && rc->lm_mu > 0 && !after_trial) {   /* an accepted step: less damping */
       rc->lm_mu *= 0.25;
       if (rc->lm_mu < 1e-3) rc->lm_mu = 0;
     }

@@ -10,8 +10,12 @@
 #    the history's times are exactly the accepted increments';
 #  - bad bounds are deck errors (the corpus has them); the same deck with DIRECT takes the
 #    deck's increment every time;
-#  - TIME INTERVAL histories of an automatic run land on the interval's multiples exactly.
+#  - TIME INTERVAL histories of an automatic run land on the interval's multiples exactly;
+#  - a small automatic airbag (gen airbag --n 8 --auto 1): 1 and 2 threads give the same
+#    increments and histories bit for bit, 2 and 3 ranks the same increments and histories within
+#    1e-9 of 1 rank's.
 . tests/lib.sh
+. tests/hist_cmp.sh
 deck() { # $1: *DYNAMIC line, $2: data line, $3: print line
   cat <<EOF
 *NODE, NSET=ALL
@@ -87,4 +91,20 @@ deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL" "1e-3, 0.2" "*NODE PRINT, NSET=END, TIM
 tail -n +2 "$T/i/history-END.csv" | cut -d, -f1 > "$T/it"
 awk '{ k = NR * 0.025; d = $1 - k; if (d < 0) d = -d; if (d > 1e-12) exit 1 } END { exit NR != 8 }' "$T/it" ||
   fail "TIME INTERVAL rows: $(tr '\n' ' ' < "$T/it")"
+# parallel = serial, threads bitwise, with automatic increments
+"$PARASOL" gen airbag --n 8 --steps 40 --auto 1 --print 1 > "$T/b.inp" || fail "gen airbag"
+export OMP_WAIT_POLICY=PASSIVE
+"$PARASOL" run "$T/b.inp" --quiet --out "$T/b1" --threads 1 || fail "airbag 1 thread"
+"$PARASOL" run "$T/b.inp" --quiet --out "$T/b1t2" --threads 2 || fail "airbag 2 threads"
+cmp -s "$T/b1/history-CENTER.csv" "$T/b1t2/history-CENTER.csv" || fail "1 and 2 threads: histories differ"
+cut -d, -f1-4,7,8 "$T/b1/increments.csv" > "$T/i1"; cut -d, -f1-4,7,8 "$T/b1t2/increments.csv" > "$T/i1t2"
+cmp -s "$T/i1" "$T/i1t2" || fail "1 and 2 threads: increments differ"
+grep -q ',rejected$' "$T/b1/increments.csv" || [ "$(grep -c ',accepted$' "$T/b1/increments.csv")" -ne 40 ] ||
+  fail "the automatic airbag took the deck's 40 fixed increments: no automatic control to compare"
+for np in 2 3; do
+  mpirun --oversubscribe -np $np "$PARASOL" run "$T/b.inp" --quiet --out "$T/b$np" --threads 1 || fail "airbag $np ranks"
+  [ "$(grep -c ',accepted$' "$T/b$np/increments.csv")" -eq "$(grep -c ',accepted$' "$T/b1/increments.csv")" ] ||
+    fail "$np ranks: a different number of increments"
+  cmp_hist "$T/b1/history-CENTER.csv" "$T/b$np/history-CENTER.csv" 1e-9 || fail "$np ranks: history differs from 1 rank"
+done
 exit 0
