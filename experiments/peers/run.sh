@@ -19,11 +19,18 @@
 # ccx's only tension-only law, TENSION_ONLY (a *USER MATERIAL built into ccx: each principal
 # Lagrange strain taken in tension only, no Poisson coupling), is also tried on the membranes as a
 # stand-in for wrinkling (classic: every n; airbag: TO_AIRBAG_N).
-#   HENCKY_N="4 8 16" CAT_N="10 20 40" CLASSIC_N="6 10 16" AIRBAG_N="10 20" RANKS="1 2" FULL=0
+#   HENCKY_N="4 8 16" CAT_N="10 20 40" CLASSIC_N="6 10" AIRBAG_N="10 20" RANKS="1 2" FULL=0
+#   HENCKY_PARASOL_N="32 64" CLASSIC_PARASOL_N="16 24 32": sizes run in parasol only (cheap; they
+#   carry parasol's curve to the error levels ccx reaches on its finest mesh). CLASSIC_N="6 10 16"
+#   adds ccx's 16x16 quarter bag: 623 s CPU, 1102 s wall without wrinkling (results/classic.csv).
+#   CCX_TIMEOUT=900: wall seconds per ccx run (status timeout@t=... beyond). APPEND=1 appends
+#   rows to the CSVs instead of rewriting them (the command goes in as a # line).
 #   TO_AIRBAG_N="10" PROBLEMS="hencky catenary classic airbag" (a subset rewrites only its CSVs)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
-HENCKY_N=${HENCKY_N:-4 8 16}; CAT_N=${CAT_N:-10 20 40}; CLASSIC_N=${CLASSIC_N:-6 10 16}
+HENCKY_N=${HENCKY_N:-4 8 16}; CAT_N=${CAT_N:-10 20 40}; CLASSIC_N=${CLASSIC_N:-6 10}
+HENCKY_PARASOL_N=${HENCKY_PARASOL_N:-32 64}; CLASSIC_PARASOL_N=${CLASSIC_PARASOL_N:-16 24 32}
+CCX_TIMEOUT=${CCX_TIMEOUT:-900}; APPEND=${APPEND:-0}
 AIRBAG_N=${AIRBAG_N:-10 20}; RANKS=${RANKS:-1 2}; FULL=${FULL:-0}; TO_AIRBAG_N=${TO_AIRBAG_N:-10}
 PROBLEMS=${PROBLEMS:-hencky catenary classic airbag}
 want() { case " $PROBLEMS " in *" $1 "*) return 0 ;; esac; return 1; }
@@ -54,7 +61,7 @@ else
 fi
 CPU=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 CCXV=$(dpkg-query -W -f '${Version}' calculix-ccx 2>/dev/null || echo "?")
-CMD="PROBLEMS=\"$PROBLEMS\" HENCKY_N=\"$HENCKY_N\" CAT_N=\"$CAT_N\" CLASSIC_N=\"$CLASSIC_N\" AIRBAG_N=\"$AIRBAG_N\" TO_AIRBAG_N=\"$TO_AIRBAG_N\" RANKS=\"$RANKS\" sh experiments/peers/run.sh"
+CMD="PROBLEMS=\"$PROBLEMS\" HENCKY_N=\"$HENCKY_N\" HENCKY_PARASOL_N=\"$HENCKY_PARASOL_N\" CAT_N=\"$CAT_N\" CLASSIC_N=\"$CLASSIC_N\" CLASSIC_PARASOL_N=\"$CLASSIC_PARASOL_N\" CCX_TIMEOUT=$CCX_TIMEOUT APPEND=$APPEND AIRBAG_N=\"$AIRBAG_N\" TO_AIRBAG_N=\"$TO_AIRBAG_N\" RANKS=\"$RANKS\" sh experiments/peers/run.sh"
 START=$(date -u '+%F %T')
 { echo; echo "command: $CMD"; echo "machine: nproc $NPROC, $CPU"; echo "date: $START UTC"
   echo "commit: $COMMIT (parasol built from git archive of this commit unless PARASOL was given)"
@@ -62,6 +69,8 @@ START=$(date -u '+%F %T')
   echo "load at start: $(cat /proc/loadavg)"; } >> "$OUT/run-info.txt"
 COLS="problem,program,variant,n,elements,ranks,increments,wall_s,cpu_s,value,ref,ref_kind,rel_error,status,load1"
 header() { # csv
+  if [ "$APPEND" = 1 ] && [ -s "$1" ]; then
+    echo "# appended: $CMD; $START UTC; commit $COMMIT; load $(cat /proc/loadavg)" >> "$1"; return; fi
   { echo "# command: $CMD"; echo "# machine: nproc $NPROC, $CPU"; echo "# date: $START UTC"
     echo "# commit: $COMMIT; ccx: calculix-ccx $CCXV, OMP_NUM_THREADS=1; all runs under nice -n 19"
     echo "$COLS"; } > "$1"; }
@@ -85,11 +94,12 @@ run_parasol() {
 # run_ccx TAG DECK_CCX T_END: -> "wall cpu increments status" (ok, or diverged@t)
 run_ccx() {
   cp "$2" "$tmp/$1.inp"
-  ( cd "$tmp" && timed "$1" ccx -i "$1" > "$tmp/$1.log" 2>&1 ) || true
+  ( cd "$tmp" && timed "$1" timeout "$CCX_TIMEOUT" ccx -i "$1" > "$tmp/$1.log" 2>&1 ) && _to=0 || _to=$?
   _inc=$(grep -c 'actual step time' "$tmp/$1.log" || true)
   _tl=$(sed -n 's/.*actual step time=[[:space:]]*\([^ ]*\).*/\1/p' "$tmp/$1.log" | tail -1)
   _st=$(awk -v t="${_tl:-0}" -v T="$3" 'BEGIN { if (t + 0 >= T * (1 - 1e-6)) print "ok"; else printf "stopped@t=%g\n", t }')
   grep -q '\*ERROR' "$tmp/$1.log" && [ "$_st" = ok ] && _st=ok-with-error
+  [ "$_to" = 124 ] && _st="timeout@t=${_tl:-0}"
   echo "$(cat "$tmp/$1.time") $_inc $_st"
 }
 # row CSV problem program variant n elements ranks "wall cpu inc status" value ref ref_kind
@@ -112,12 +122,13 @@ elements() { sed -n 's/.*"elements": *\([0-9]*\).*/\1/p' "$tmp/$1.json" 2>/dev/n
 if want hencky; then
 W0=$(awk 'BEGIN { printf "%.10g", 0.65344 * 0.1 * (10 * 0.1 / (1e8 * 1e-4)) ^ (1 / 3) }')
 CSV=$OUT/hencky.csv; header "$CSV"
-for n in $HENCKY_N; do
+for n in $HENCKY_N $HENCKY_PARASOL_N; do
   "$PARASOL" gen hencky --n "$n" > "$tmp/h$n.inp"
   for r in $RANKS; do
     res=$(run_parasol "h$n-p$r" "$tmp/h$n.inp" "$r")
     row "$CSV" hencky parasol static "$n" "$(elements h$n-p$r)" "$r" "$res" "$(parval h$n-p$r CENTER | neg_u3)" "$W0" analytic
   done
+  case " $HENCKY_N " in *" $n "*) ;; *) echo "hencky n=$n done (parasol only)" >&2; continue ;; esac
   $PEERS translate "$tmp/h$n.inp" -o "$tmp/h$n.ccx.inp" 2>/dev/null
   res=$(run_ccx "h$n-c" "$tmp/h$n.ccx.inp" 1)
   row "$CSV" hencky ccx static "$n" "$(elements h$n-p1)" 1 "$res" "$(ccxval h$n-c CENTER | neg_u3)" "$W0" analytic
@@ -150,7 +161,7 @@ fi
 # ------------------------------------------------------------------ classic quarter airbag (dynamic relaxation, 0.15 s)
 if want classic; then
 CSV=$OUT/classic.csv; header "$CSV"
-for n in $CLASSIC_N; do
+for n in $CLASSIC_N $CLASSIC_PARASOL_N; do
   for w in 1 0; do
     "$PARASOL" gen airbag-classic --n "$n" --wrinkle "$w" > "$tmp/c$n-w$w.inp"
     for r in $RANKS; do
@@ -160,6 +171,7 @@ for n in $CLASSIC_N; do
       row "$CSV" classic parasol "$var" "$n" "$(elements c$n-w$w-p$r)" "$r" "$res" "$(parval c$n-w$w-p$r CENTER | top_u3)" 0.2167 published
     done
   done
+  case " $CLASSIC_N " in *" $n "*) ;; *) echo "classic n=$n done (parasol only)" >&2; continue ;; esac
   for v in "fixed drop" "auto drop" "auto tension_only"; do
     set -- $v
     $PEERS translate "$tmp/c$n-w1.inp" --increments "$1" --membrane-no-compression "$2" -o "$tmp/c$n.$1$2.inp" 2>/dev/null
