@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """peers.py: parasol's deck subset -> a CalculiX (ccx 2.20) deck, and readers for both outputs.
 
-  peers.py translate DECK [--increments fixed|auto] [--dtmax S] [--tension-only user|elastic]
+  peers.py translate DECK [--increments deck|fixed|auto] [--dtmax S] [--tension-only user|elastic]
                           [--tension-sigma F] [--membrane-no-compression drop|tension_only]
                           [--prestress keep|drop] [-o OUT]
       Writes the ccx deck (stdout or OUT). Every construct that has no ccx counterpart is
@@ -237,6 +237,9 @@ def translate(cards, model, opt, log):
     model_prints = []
     in_step = False
     step_prints = []
+    step_T = 1.0
+    nstep = 0
+    first_step = None
     dropped = {}
 
     def drop(what, why):
@@ -387,25 +390,41 @@ def translate(cards, model, opt, log):
             in_step = True
             step_prints = []
             step_body = []
+            nstep += 1
+            if first_step is None:
+                first_step = len(out)
             emit("*STEP, NLGEOM, INC=10000000")
         elif kw in ("DYNAMIC", "STATIC"):
-            dt, T = float(c.data[0][0]), float(c.data[0][1])
+            f = [float(x) for x in c.data[0]]
+            dt, T = f[0], f[1]
+            dtmin = f[2] if len(f) > 2 else None
+            dtmax = f[3] if len(f) > 3 else None
+            step_T = T
+            mode = opt["increments"]
+            if mode == "deck":
+                mode = "fixed" if c.has("DIRECT") else "auto"
+            if c.get("ERROR TOL") is not None:
+                drop("ERROR TOL", "parasol's local error estimate of its automatic increments; ccx's adapt to Newton's convergence only")
             if kw == "DYNAMIC":
                 a = c.get("ALPHA", "0")
-                if opt["increments"] == "fixed":
+                if mode == "fixed":
                     emit(f"*DYNAMIC, ALPHA={a}, DIRECT")
                     emit(f"{fmt(dt)}, {fmt(T)}")
                 else:
-                    dtmax = opt["dtmax"] if opt["dtmax"] else dt * 10
-                    emit(f"** peers: automatic increments (parasol's are fixed): dt0 = dt, dtmin = dt/1e4, dtmax = {dtmax:g}")
+                    lo = dtmin if dtmin else dt / 1e4
+                    hi = opt["dtmax"] or dtmax or dt * 10
+                    emit(f"** peers: automatic increments: dt0 = {dt:g}, dtmin = {lo:g}, dtmax = {hi:g}")
                     emit(CONTROLS)
                     emit(f"*DYNAMIC, ALPHA={a}")
-                    emit(f"{fmt(dt)}, {fmt(T)}, {fmt(dt / 1e4)}, {fmt(dtmax)}")
+                    emit(f"{fmt(dt)}, {fmt(T)}, {fmt(lo)}, {fmt(hi)}")
+            elif mode == "fixed" and c.has("DIRECT"):
+                emit("*STATIC, DIRECT")
+                emit(f"{fmt(dt)}, {fmt(T)}")
             else:
                 emit("** peers: ccx *STATIC with automatic increments from parasol's initial one (parasol's static increments also adapt)")
                 emit(CONTROLS)
                 emit("*STATIC")
-                emit(f"{fmt(dt)}, {fmt(T)}, {fmt(T * 1e-5)}, {fmt(dt)}")
+                emit(f"{fmt(dt)}, {fmt(T)}, {fmt(dtmin or T * 1e-5)}, {fmt(opt['dtmax'] or dtmax or dt)}")
         elif kw == "CLOAD":
             emit(kwline("CLOAD", c.params))
             for d in c.data:
@@ -432,17 +451,33 @@ def translate(cards, model, opt, log):
         elif kw == "END STEP":
             prints = model_prints + step_prints
             if prints:
-                freq = min(int(p.get("FREQUENCY", "1")) for p in prints)
-                if len({int(p.get("FREQUENCY", "1")) for p in prints}) > 1:
-                    emit(f"** peers: ccx uses one FREQUENCY for every output request (the last card wins): {freq}")
+                ivals = [float(p.get("TIME INTERVAL")) for p in prints if p.get("TIME INTERVAL")]
+                freqs = {int(p.get("FREQUENCY", "1")) for p in prints if not p.get("TIME INTERVAL")}
+                if len(freqs) + (1 if ivals else 0) > 1 or len(set(ivals)) > 1:
+                    emit("** peers: ccx uses one output frequency for every request (the last card wins): the finest is used for all")
+                where = ""
+                if ivals:
+                    # ccx: *TIME POINTS is model data (before the first *STEP); GENERATE needs
+                    # start < end
+                    x = min(ivals)
+                    tp = f"PEERS_TP{nstep}"
+                    if x < step_T:
+                        tpl = [f"*TIME POINTS, NAME={tp}, GENERATE", f"{fmt(x)}, {fmt(step_T)}, {fmt(x)}"]
+                    else:
+                        tpl = [f"*TIME POINTS, NAME={tp}", fmt(step_T)]
+                    out[first_step:first_step] = tpl
+                    where = f"TIME POINTS={tp}"
+                else:
+                    where = f"FREQUENCY={min(freqs)}"
                 done = set()
                 for p in prints:
                     ns = p.get("NSET")
                     if ns.upper() in done:
                         continue
                     done.add(ns.upper())
-                    emit(f"*NODE PRINT, NSET={ns}, FREQUENCY={freq}")
-                    emit("U")
+                    vars_ = [v.upper() for v in p.data[0]] if p.data else ["U"]
+                    emit(f"*NODE PRINT, NSET={ns}, {where}")
+                    emit(", ".join(vars_))
             emit("*END STEP")
             in_step = False
         else:
@@ -453,7 +488,7 @@ def translate(cards, model, opt, log):
 
 
 def cmd_translate(argv):
-    opt = {"increments": "fixed", "dtmax": None, "tension_only": "user", "tension_sigma": 1e-5,
+    opt = {"increments": "deck", "dtmax": None, "tension_only": "user", "tension_sigma": 1e-5,
            "membrane_nc": "drop", "prestress": "keep"}
     out_path = None
     deck = None
@@ -479,7 +514,7 @@ def cmd_translate(argv):
             raise SystemExit(f"peers.py translate: unexpected argument {a}")
     if deck is None:
         raise SystemExit(__doc__)
-    for k, allowed in (("increments", ("fixed", "auto")), ("tension_only", ("user", "elastic")),
+    for k, allowed in (("increments", ("deck", "fixed", "auto")), ("tension_only", ("user", "elastic")),
                        ("membrane_nc", ("drop", "tension_only")), ("prestress", ("keep", "drop"))):
         if opt[k] not in allowed:
             raise SystemExit(f"peers.py translate: {k} must be one of {allowed}")

@@ -24,14 +24,15 @@
 #   carry parasol's curve to the error levels ccx reaches on its finest mesh). CLASSIC_N="6 10 16"
 #   adds ccx's 16x16 quarter bag: 623 s CPU, 1102 s wall without wrinkling (results/classic.csv).
 #   CCX_TIMEOUT=900: wall seconds per ccx run (status timeout@t=... beyond). APPEND=1 appends
-#   rows to the CSVs instead of rewriting them (the command goes in as a # line).
+#   rows to the CSVs instead of rewriting them (the command goes in as a # line). An empty size list
+#   (HENCKY_N="") runs none.
 #   TO_AIRBAG_N="10" PROBLEMS="hencky catenary classic airbag" (a subset rewrites only its CSVs)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
-HENCKY_N=${HENCKY_N:-4 8 16}; CAT_N=${CAT_N:-10 20 40}; CLASSIC_N=${CLASSIC_N:-6 10}
-HENCKY_PARASOL_N=${HENCKY_PARASOL_N:-32 64}; CLASSIC_PARASOL_N=${CLASSIC_PARASOL_N:-16 24 32}
+HENCKY_N=${HENCKY_N-4 8 16}; CAT_N=${CAT_N-10 20 40}; CLASSIC_N=${CLASSIC_N-6 10}
+HENCKY_PARASOL_N=${HENCKY_PARASOL_N-32 64}; CLASSIC_PARASOL_N=${CLASSIC_PARASOL_N-16 24 32}
 CCX_TIMEOUT=${CCX_TIMEOUT:-900}; APPEND=${APPEND:-0}
-AIRBAG_N=${AIRBAG_N:-10 20}; RANKS=${RANKS:-1 2}; FULL=${FULL:-0}; TO_AIRBAG_N=${TO_AIRBAG_N:-10}
+AIRBAG_N=${AIRBAG_N-10 20}; RANKS=${RANKS:-1 2}; FULL=${FULL:-0}; TO_AIRBAG_N=${TO_AIRBAG_N:-10}
 PROBLEMS=${PROBLEMS:-hencky catenary classic airbag}
 want() { case " $PROBLEMS " in *" $1 "*) return 0 ;; esac; return 1; }
 [ "$FULL" = 1 ] && AIRBAG_N="$AIRBAG_N 50"
