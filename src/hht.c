@@ -746,9 +746,11 @@ static void energy_accept(run_ctx *rc, real t)
 static void inc_log_row(run_ctx *rc, int s, long long inc, real t1, real h, real est, const char *status)
 {
   if (!rc->inc_log) return;
+  timing_start(PH_IO);
   fprintf(rc->inc_log, "%d,%lld,%.17g,%.17g,%d,%lld,%.17g,%s\n", s + 1, inc, t1, h, rc->newton_its_inc,
           rc->gmres_its_inc, est, status);
   fflush(rc->inc_log);
+  timing_stop(PH_IO);
 }
 
 /* Reaction forces of the accepted state (u0, v0, a0 just taken from the increment; F and Pn
@@ -977,6 +979,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   for (int s = 0; s < m->nstep; s++) want_out |= m->steps[s].nprint + m->nprint > 0;
   want_out |= o->checkpoint_every > 0;
   if (want_out && (err = mkdir_p_all(rc, o->outdir)) != 0) goto done;
+  timing_start(PH_IO);
   if (want_out && rc->rank == 0) {
     /* the increment log: truncated by a fresh run, appended to by a restart */
     char path[1100];
@@ -992,6 +995,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     MPI_Bcast(&on, 1, MPI_INT, 0, comm);
     if (on) { rc->en_R = vec(n); rc->en_P = vec(n); rc->en_D = vec(n); rc->en_Pe = vec(nl); }
   }
+  timing_stop(PH_IO);
 
   /* --restart: the state, counters and output positions of the checkpoint */
   ckpt_meta rs;
@@ -1075,7 +1079,9 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       resuming = 0;
     }
     real frame_next = history_next_time(t, oiv);
+    timing_start(PH_IO);
     energy_start(rc);
+    timing_stop(PH_IO);
     history_schedule(&rc->hist, t);
     while (t < T * (1 - 1e-12) && !err) {
       real h = fmin(dt, T - t);

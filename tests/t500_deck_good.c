@@ -144,7 +144,7 @@ int main(void)
     if (s->nprint == 1) { EQ(s->prints[0].nset, 2); EQ(s->prints[0].freq, 2); }
     solver_opts o = model_solver_opts(&m, 0);
     REQ(o.newton_tol, 1e-8); EQ(o.max_iter, 15); REQ(o.gmres_tol, 1e-10); EQ(o.precond, PRECOND_AMG);
-    EQ(s->solver.forcing, FORCING_DEFAULT); EQ(o.forcing, FORCING_FIXED);   /* the defaults */
+    EQ(s->solver.forcing, FORCING_DEFAULT); EQ(o.forcing, FORCING_EW);   /* the defaults */
     EQ(s->solver.predictor, PREDICT_DEFAULT); EQ(o.predictor, PREDICT_NEWMARK);
     EQ(o.product, PRODUCT_DEFAULT); EQ(product_resolve(o.product, o.precond), PRODUCT_ASSEMBLED);
     EQ(s->solver.globalization, GLOB_DEFAULT); EQ(o.globalization, GLOB_LM);

@@ -48,7 +48,7 @@ static const scene_opt g12_opts[G_NOPT] = {
     [G_DAMP] = {"damping", OPT_REAL, 2, 0, HUGE_VAL, 0, 0, "1/s", "mass-proportional damping of fabric and cords", NULL},
     [G_STEPS] = {"steps", OPT_INT, 6000, 1, 1e9, 0, 0, "", "time steps", NULL},
     [G_DT] = {"dt", OPT_REAL, 1e-3, 0, HUGE_VAL, 1, 0, "s", "time increment", NULL},
-    [G_ALPHA] = {"alpha", OPT_REAL, -0.1, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha", NULL},
+    [G_ALPHA] = {"alpha", OPT_REAL, -1.0 / 3.0, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha (-1/3: with -0.1 the opening pumps energy into the fabric, docs/SCENES.md)", NULL},
     [G_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
     [G_PRINT] = {"print", OPT_INT, 100, 0, 1e9, 0, 0, "", "history of nset MONITOR every n steps (0: none)", NULL},
     [G_AUTO] = {"auto", OPT_INT, 1, 0, 1, 0, 0, "", "1: automatic increments from --dt over --steps x --dt (histories every --print x --dt of time); 0: the study's fixed increments (DIRECT)", NULL},
@@ -151,6 +151,11 @@ static int g12_write(const double *v, FILE *out)
 
   fprintf(out, "*NSET, NSET=CONFLUENCE\n%lld\n", (long long)conf);
   fprintf(out, "*NSET, NSET=MONITOR\n1, %lld, %lld\n", (long long)(1 + K * C), (long long)conf);
+  /* the seam ends at the skirt and at the vent: skirt radius (axisymmetry) and apex height */
+  fprintf(out, "*NSET, NSET=SEAMS\n");
+  for (int g = 0; g < G; g++) fprintf(out, "%lld%s", (long long)(1 + K * C + (gidx)g * 2 * nc), (g + 1) % 16 == 0 || g + 1 == G ? "\n" : ", ");
+  fprintf(out, "*NSET, NSET=VENT\n");
+  for (int g = 0; g < G; g++) fprintf(out, "%lld%s", (long long)(1 + (gidx)g * 2 * nc), (g + 1) % 16 == 0 || g + 1 == G ? "\n" : ", ");
   fprintf(out, "*MATERIAL, NAME=FABRIC\n*ELASTIC\n%s, %s\n*DENSITY\n%s\n", scene_fmt(b[0], v[G_E]),
           scene_fmt(b[1], v[G_NU]), scene_fmt(b[2], v[G_RHO]));
   if (v[G_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[G_DAMP]));
@@ -186,6 +191,8 @@ static int g12_write(const double *v, FILE *out)
   if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
   if (v[G_PRINT] > 0) {
     scene_write_print(out, "MONITOR", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
+    scene_write_print(out, "SEAMS", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
+    scene_write_print(out, "VENT", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
     /* the riser force: the confluence's reaction, every increment (the opening-shock curve) */
     if (v[G_HOLD] > 0) fprintf(out, "*NODE PRINT, NSET=CONFLUENCE\nRF\n");
   }
