@@ -17,36 +17,8 @@
 . tests/lib.sh
 . tests/hist_cmp.sh
 deck() { # $1: *DYNAMIC line, $2: data line, $3: print line
-  cat <<EOF
-*NODE, NSET=ALL
-1, 0, 0, 0
-2, 1, 0, 0
-*ELEMENT, TYPE=T3D2, ELSET=BAR
-1, 1, 2
-*ELEMENT, TYPE=MASS, ELSET=TIP
-2, 2
-*NSET, NSET=END
-2
-*MATERIAL, NAME=STEEL
-*ELASTIC
-1e4, 0
-*SOLID SECTION, ELSET=BAR, MATERIAL=STEEL
-1
-*MASS, ELSET=TIP
-1
-*BOUNDARY
-1, 1, 3
-2, 2, 3
-*INITIAL CONDITIONS, TYPE=VELOCITY
-2, 1, 1
-*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-13
-*STEP
-$1
-$2
-$3
-U
-*END STEP
-EOF
+  oscillator_model
+  printf '*STEP\n%s\n%s\n%s\nU\n*END STEP\n' "$1" "$2" "$3"
 }
 TOL=1e-3
 deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL" "0.004, 0.2, 1e-6, 0.004" "*NODE PRINT, NSET=END, FREQUENCY=1" > "$T/a.inp"

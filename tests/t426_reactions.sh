@@ -50,34 +50,7 @@ awk -F, 'NR > 1 && $1 == 1 { for (c = 1; c <= 3; c++) s[c] += $(5 + c); if ($2 =
         if (k1 != 0 || k3 != 0) { printf "free dofs of the kink: RF %g %g\n", k1, k3; exit 1 } }' "$H" ||
   fail "static reactions do not balance the loads"
 # dynamic: the support of a mass on a bar
-cat > "$T/o.inp" <<'EOF'
-*NODE, NSET=ALL
-1, 0, 0, 0
-2, 1, 0, 0
-*ELEMENT, TYPE=T3D2, ELSET=BAR
-1, 1, 2
-*ELEMENT, TYPE=MASS, ELSET=TIP
-2, 2
-*MATERIAL, NAME=STEEL
-*ELASTIC
-1e4, 0
-*SOLID SECTION, ELSET=BAR, MATERIAL=STEEL
-1
-*MASS, ELSET=TIP
-1
-*BOUNDARY
-1, 1, 3
-2, 2, 3
-*INITIAL CONDITIONS, TYPE=VELOCITY
-2, 1, 1
-*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-13
-*STEP
-*DYNAMIC, ALPHA=0, DIRECT
-0.001, 0.1
-*NODE PRINT, NSET=ALL, FREQUENCY=5
-U, RF
-*END STEP
-EOF
+{ oscillator_model; printf '*STEP\n*DYNAMIC, ALPHA=0, DIRECT\n0.001, 0.1\n*NODE PRINT, NSET=ALL, FREQUENCY=5\nU, RF\n*END STEP\n'; } > "$T/o.inp"
 "$PARASOL" run "$T/o.inp" --quiet --out "$T/o" || fail "dynamic run failed"
 awk -F, 'NR > 1 && $2 == 2 { l = 1 + $3; Eg = (l * l - 1) / 2; N[$1] = 1e4 * Eg * l; n++ }
   NR > 1 && $2 == 1 { R[$1] = $6 }

@@ -21,36 +21,7 @@ sed 's/^\*DYNAMIC, ALPHA=[-0-9.e]*/*DYNAMIC, ALPHA=-0.1/' "$T/c.inp" > "$T/c1.in
 "$PARASOL" run "$T/c1.inp" --quiet --out "$T/c1" || fail "catenary alpha -0.1"
 tail -n 1 "$T/c1/energy.csv" | awk -F, '{ if (!($6 < 0 && -$6 < 0.05 * $4)) { print "balance " $6 " of " $4; exit 1 } }' ||
   fail "HHT -0.1: the balance is not a small dissipation"
-cat > "$T/o.inp" <<'EOF2'
-*NODE
-1, 0, 0, 0
-2, 1, 0, 0
-*ELEMENT, TYPE=T3D2, ELSET=BAR
-1, 1, 2
-*ELEMENT, TYPE=MASS, ELSET=TIP
-2, 2
-*NSET, NSET=END
-2
-*MATERIAL, NAME=STEEL
-*ELASTIC
-1e4, 0
-*SOLID SECTION, ELSET=BAR, MATERIAL=STEEL
-1
-*MASS, ELSET=TIP
-1
-*BOUNDARY
-1, 1, 3
-2, 2, 3
-*INITIAL CONDITIONS, TYPE=VELOCITY
-2, 1, 1
-*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-13
-*STEP
-*DYNAMIC, ALPHA=0, DIRECT
-0.001, 0.2
-*NODE PRINT, NSET=END, FREQUENCY=10
-U
-*END STEP
-EOF2
+{ oscillator_model; printf '*STEP\n*DYNAMIC, ALPHA=0, DIRECT\n0.001, 0.2\n*NODE PRINT, NSET=END, FREQUENCY=10\nU\n*END STEP\n'; } > "$T/o.inp"
 "$PARASOL" run "$T/o.inp" --quiet --out "$T/o" || fail "oscillator run"
 awk -F, 'NR > 1 { s = $2 + $3; d = s - 0.5; if (d < 0) d = -d; if (d > 1e-8 * 0.5 || $4 != 0 || $5 != 0) { print "row " NR ": " $0; exit 1 } n++ }
   END { exit n != 200 }' "$T/o/energy.csv" || fail "oscillator: KE + W_int != KE_0"
