@@ -484,7 +484,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
   rc->newton_its_inc = 0;
   rc->gmres_its_inc = 0;
   real prev_rel = HUGE_VAL, step_frac = 1.0;
-  int lazy = 0, backtracks = 0, trial = 0, after_trial = 0;
+  int lazy = 0, backtracks = 0, trial = 0, after_trial = 0, polished = 0;
   for (int k = 0;; k++) {
     /* Close to convergence (the last relative residual within 100 tol) the next
      * evaluation is likely the last: compute forces only, and the element matrices only
@@ -622,13 +622,15 @@ static int newton(run_ctx *rc, real t1, real ramp)
        * session put it at 0.1 tol after a stall that was the slack-stress jump, not the
        * polish: docs/THEORY.md) */
       eta = hht_ew_forcing(k, rn, rc->res_prev, rc->eta_prev, rc->so.gmres_tol, tol * ref);
-      /* residual inside the tolerance, correction test failing: the next correction is
-       * about eta times this one, so ask for what passes the test in one more iteration
-       * (a half-step alone took 5-8 iterations of ratio 0.5 on G12's soft fabric, where a
-       * residual of 1e-7 ref moves nodes by 1e-5 m) */
-      if (k > 0 && rn <= tol * ref && dun > 0) {
+      /* residual inside the tolerance and the correction test failed after a half-step
+       * already: the next correction is about eta times this one, so ask for what passes the
+       * test in one more iteration (half-steps alone took 5-8 iterations of ratio 1/2 on
+       * G12's soft fabric, where a residual of 1e-7 ref moves nodes by 1e-5 m; the first
+       * half-step stays, as one is usually enough: the airbag's GMRES iterations grew by a
+       * third when every polish was targeted) */
+      if (k > 0 && rn <= tol * ref && dun > 0 && polished++ > 0) {
         const real target = tol * fmax(incn, rc->disp_floor);
-        eta = fmax(rc->so.gmres_tol, fmin(eta, 0.25 * target / dun));
+        eta = fmax(rc->so.gmres_tol, fmin(eta, 0.5 * target / dun));
       }
       rc->eta_prev = eta;
     }

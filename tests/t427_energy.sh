@@ -1,6 +1,6 @@
 # t427_energy: OUT/energy.csv closes the energy balance KE + W_int + W_damp - W_ext - KE_0.
 #  - the hanging chain (gen catenary, gravity, damping, tension-only cables) with Newmark's
-#    alpha = 0: |balance| <= 1e-7 of the external work at every row (the trapezoidal works are
+#    alpha = 0: |balance| <= 1e-6 (NEWTON TOL) of the external work at every row (the trapezoidal works are
 #    exact for the method's average acceleration), and at rest the work of gravity is all
 #    stored or dissipated (W_int + W_damp = W_ext, to 1e-6);
 #  - with HHT alpha = -0.1 the balance is negative (the method's numerical dissipation) and
@@ -12,7 +12,7 @@ sed 's/^\*DYNAMIC, ALPHA=[-0-9.e]*/*DYNAMIC, ALPHA=0/' "$T/c.inp" > "$T/c0.inp"
 "$PARASOL" run "$T/c0.inp" --quiet --out "$T/c0" || fail "catenary alpha 0"
 E="$T/c0/energy.csv"
 head -n 1 "$E" | grep -qx "time,kinetic,internal,external,damping,balance" || fail "energy.csv header: $(head -n 1 "$E")"
-awk -F, 'NR > 1 { b = $6 < 0 ? -$6 : $6; if (b > 1e-7 * $4 + 1e-300 && $4 > 0) { print "row " NR ": balance " $6 " of " $4; exit 1 }
+awk -F, 'NR > 1 { b = $6 < 0 ? -$6 : $6; if (b > 1e-6 * $4 + 1e-300 && $4 > 0) { print "row " NR ": balance " $6 " of " $4; exit 1 }
                   last = $0; ke = $2; wi = $3; we = $4; wd = $5; n++ }
   END { if (n < 100) { print "rows " n; exit 1 }
         d = wi + wd - we; if (d < 0) d = -d; if (d > 1e-6 * we) { print "at rest: W_int + W_damp - W_ext = " d; exit 1 } }' "$E" ||
