@@ -202,13 +202,10 @@ solver_opts model_solver_opts(const model *m, int s)
   PICK_ENUM(precond); PICK_ENUM(forcing); PICK_ENUM(predictor); PICK_ENUM(product); PICK_ENUM(globalization);
   PICK_ENUM(tangent); PICK_ENUM(mass);
 #undef PICK_ENUM
-  /* Automatic dynamic increments grow to where the inertia term no longer dominates the
-   * stiffness, which a one-level preconditioner cannot handle: the coarse G12 canopy's 6 s
-   * took 17.9 s with amg and 107.8 s with bjacobi (513 431 GMRES iterations against 54 497;
-   * experiments/opening). The preconditioner not given, those steps take amg. */
-  if (!ss->precond && !ms->precond && s >= 0 && s < m->nstep && m->steps[s].kind == STEP_DYNAMIC &&
-      !m->steps[s].direct)
-    o.precond = PRECOND_AMG;
+  /* bjacobi stays the default with automatic increments too, though amg wins where they grow
+   * large: the coarse G12 canopy's 6 s took 17.9 s with amg and 107.8 s with bjacobi, but the
+   * full G12's opening, at increments of ~6e-5 s, reached t = 0.090 s in 150 s with bjacobi
+   * and t = 0.056 s with amg (experiments/opening). Choosing per increment is the next step. */
   /* An AMG-preconditioned solve that has not converged in 200 iterations is stagnating:
    * Newton does better with that iterate than with 1800 more (airbag, n = 20: same Newton
    * count, 45 % fewer GMRES iterations). Jacobi legitimately needs ~10^3. */
