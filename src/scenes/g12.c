@@ -156,6 +156,10 @@ static int g12_write(const double *v, FILE *out)
   for (int g = 0; g < G; g++) fprintf(out, "%lld%s", (long long)(1 + K * C + (gidx)g * 2 * nc), (g + 1) % 16 == 0 || g + 1 == G ? "\n" : ", ");
   fprintf(out, "*NSET, NSET=VENT\n");
   for (int g = 0; g < G; g++) fprintf(out, "%lld%s", (long long)(1 + (gidx)g * 2 * nc), (g + 1) % 16 == 0 || g + 1 == G ? "\n" : ", ");
+  /* the whole skirt and vent edges, in order around: the pressure's resultant is p times the
+   * vector area they enclose (experiments/opening) */
+  scene_write_generate(out, "NSET", "RIM", 1 + K * C, (K + 1) * C, 1);
+  scene_write_generate(out, "NSET", "HOLE", 1, C, 1);
   fprintf(out, "*MATERIAL, NAME=FABRIC\n*ELASTIC\n%s, %s\n*DENSITY\n%s\n", scene_fmt(b[0], v[G_E]),
           scene_fmt(b[1], v[G_NU]), scene_fmt(b[2], v[G_RHO]));
   if (v[G_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[G_DAMP]));
@@ -193,6 +197,8 @@ static int g12_write(const double *v, FILE *out)
     scene_write_print(out, "MONITOR", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
     scene_write_print(out, "SEAMS", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
     scene_write_print(out, "VENT", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
+    scene_write_print(out, "RIM", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
+    scene_write_print(out, "HOLE", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
     /* the riser force: the confluence's reaction, every increment (the opening-shock curve) */
     if (v[G_HOLD] > 0) fprintf(out, "*NODE PRINT, NSET=CONFLUENCE\nRF\n");
   }
