@@ -60,8 +60,16 @@ for tol in $TOLS; do
     FILENAME ~ /CONFLUENCE/ && FNR > 1 { rf = $5 }
     FILENAME ~ /RIM/ && FNR > 1 { rx[$2] = $3; ry[$2] = $4 }
     FILENAME ~ /HOLE/ && FNR > 1 { hx[$2] = $3; hy[$2] = $4 }
-    function area(ids, m, ux, uy,   k, a, i, j) { a = 0; for (k = 1; k <= m; k++) { i = ids[k]; j = ids[k % m + 1]
-        a += (X[i] + ux[i]) * (Y[j] + uy[j]) - (X[j] + ux[j]) * (Y[i] + uy[i]) }; return a < 0 ? -a / 2 : a / 2 }
+    # the area a ring of M3D9 edge nodes (corner, mid-side, corner, ...) encloses: the polygon
+    # through them plus, per quadratic edge, the parabolic segment beyond its two chords (1/3 of
+    # the triangle corner-mid-corner)
+    function px(i, ux) { return X[i] + ux[i] }
+    function py(i, uy) { return Y[i] + uy[i] }
+    function area(ids, m, ux, uy,   k, a, i, j, q) { a = 0; for (k = 1; k <= m; k++) { i = ids[k]; j = ids[k % m + 1]
+        a += px(i, ux) * py(j, uy) - px(j, ux) * py(i, uy) }
+      for (k = 1; k < m; k += 2) { i = ids[k]; j = ids[k + 1]; q = ids[k % m + 2 > m ? 1 : k + 2]
+        a += ((px(j, ux) - px(i, ux)) * (py(q, uy) - py(i, uy)) - (px(q, ux) - px(i, ux)) * (py(j, uy) - py(i, uy))) / 3 }
+      return a < 0 ? -a / 2 : a / 2 }
     END { s = 0; for (k = 1; k <= ns; k++) { i = seam[k]; r[k] = sqrt((X[i] + sx[i]) ^ 2 + (Y[i] + sy[i]) ^ 2); s += r[k] }
           m = s / ns; d = 0; for (k = 1; k <= ns; k++) { e = (r[k] - m) / m; if (e < 0) e = -e; if (e > d) d = e }
           h = 0; for (k = 1; k <= nv; k++) h += Z[vent[k]] + vz[vent[k]]; h /= nv
