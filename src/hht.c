@@ -1088,10 +1088,13 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     while (t < T * (1 - 1e-12) && !err) {
       real h = fmin(dt, T - t);
       const real h_plan = h;
-      if (autodyn) {   /* land on the next output time; a remainder under a tenth of h joins this one */
-        real tn = fmin(frame_next, history_next(&rc->hist));
-        if (tn < T && t + h > tn - 1e-12 * T) h = tn - t;
-        else if (T - (t + h) < 0.1 * h) h = T - t;
+      if (autodyn) {
+        /* land on the next output time or the step's end; one that the increment would miss by
+         * under a quarter of it is reached by this increment (stretched up to 1.25 h), so that
+         * no sliver of an increment is left for the next one (a 3e-6 s remainder failed Newton
+         * at NEWTON TOL 1e-10 on t425's oscillator) */
+        const real tn = fmin(fmin(frame_next, history_next(&rc->hist)), T);
+        if (t + h > tn - 0.25 * h) h = tn - t;
       }
       int cut = 0, rejected = 0, r;
       real est = 0;

@@ -11,6 +11,8 @@
 #  - bad bounds are deck errors (the corpus has them); the same deck with DIRECT takes the
 #    deck's increment every time;
 #  - TIME INTERVAL histories of an automatic run land on the interval's multiples exactly;
+#  - a run killed after 50 increments and restarted from its checkpoint of increment 40 writes
+#    the same history, byte for byte, as the run that went through;
 #  - a small automatic airbag (gen airbag --n 8 --auto 1): 1 and 2 threads give the same
 #    increments and histories bit for bit, 2 and 3 ranks the same increments and histories within
 #    1e-8 of 1 rank's (NEWTON TOL is 1e-6: round-off of the rank count, not the increments)
@@ -63,6 +65,14 @@ deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL" "1e-3, 0.2" "*NODE PRINT, NSET=END, TIM
 tail -n +2 "$T/i/history-END.csv" | cut -d, -f1 > "$T/it"
 awk '{ k = NR * 0.025; d = $1 - k; if (d < 0) d = -d; if (d > 1e-12) exit 1 } END { exit NR != 8 }' "$T/it" ||
   fail "TIME INTERVAL rows: $(tr '\n' ' ' < "$T/it")"
+# kill and restart: the checkpoint carries the next increment, so the restarted run goes on alike
+deck "*DYNAMIC, ALPHA=-0.1, ERROR TOL=$TOL" "1e-3, 0.2" "*NODE PRINT, NSET=END, TIME INTERVAL=0.01" > "$T/k.inp"
+"$PARASOL" run "$T/k.inp" --quiet --out "$T/k1" --checkpoint-every 20 || fail "restart: the run through"
+PARASOL_KILL_AFTER=50 "$PARASOL" run "$T/k.inp" --quiet --out "$T/k2" --checkpoint-every 20 2> /dev/null
+[ -f "$T/k2/checkpoint-00000040.bin" ] || fail "restart: no checkpoint of increment 40"
+"$PARASOL" run "$T/k.inp" --quiet --out "$T/k2" --checkpoint-every 20 --restart "$T/k2/checkpoint-00000040.bin" ||
+  fail "restart: the restarted run"
+cmp -s "$T/k1/history-END.csv" "$T/k2/history-END.csv" || fail "restart: histories differ"
 # parallel = serial, threads bitwise, with automatic increments
 # (with bjacobi: amg, the automatic increments' default, builds a hierarchy that depends on the
 # partition, so its solves agree across rank counts to their tolerance only; t420 checks amg)
