@@ -462,16 +462,13 @@ static int check_element_geometry(deck *d, gidx id, int type, const gidx *nd)
 }
 
 /* ---- data lines, one function per keyword ---- */
-/* x as the shortest of %.15g / %.16g / %.17g that reads back to the same double (messages
- * show the value the deck gave, not a rounding that hides why it was refused). */
+/* x as ps_real_text writes it, by value (messages show the value the deck gave, not a rounding
+ * that hides why it was refused) */
 typedef struct { char s[32]; } realtxt;
 static realtxt rtxt(real x)
 {
   realtxt r;
-  for (int p = 15; p <= 17; p++) {
-    snprintf(r.s, sizeof r.s, "%.*g", p, x);
-    if (strtod(r.s, NULL) == x) break;
-  }
+  ps_real_text(r.s, x);
   return r;
 }
 

@@ -43,3 +43,12 @@ void *ps_realloc(void *p, size_t bytes)
   void *q = realloc(p, bytes ? bytes : 1);
   return q ? q : ps_oom(bytes);
 }
+
+const char *ps_real_text(char *buf, double x)
+{
+  for (int prec = 15; prec <= 17; prec++) {
+    snprintf(buf, 32, "%.*g", prec, x);
+    if (strtod(buf, NULL) == x) break;
+  }
+  return buf;
+}

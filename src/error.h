@@ -19,6 +19,11 @@ int ps_error(int code, const char *fmt, ...) __attribute__((format(printf, 2, 3)
 const char *ps_errmsg(void);
 void ps_error_clear(void);
 
+/* x as the shortest of %.15g / %.16g / %.17g that reads back to the same double, into buf
+ * (>= 32 chars), returned: messages and decks show the value exactly, without the 17-digit
+ * noise of most decimals. */
+const char *ps_real_text(char *buf, double x);
+
 /* Propagate a non-zero status. */
 #define CALL(x) do { int ps_call_e_ = (x); if (ps_call_e_) return ps_call_e_; } while (0)
 /* Raise code with a message when cond is false. */

@@ -492,9 +492,12 @@ static int newton(run_ctx *rc, real t1, real ramp)
     /* A halved step's trial, too, is evaluated forces only: most are rejected again, and the
      * one that is taken gets its matrices next (the same iterate, lazy == 2), so the matrices
      * are those of the same states as before, one matrix pass per halving saved. */
-    after_trial = lazy && after_trial;   /* this pass re-evaluates a taken trial with its matrices */
-    if (lazy) lazy = 2;
-    else { lazy = trial || (k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled); after_trial = trial && !((k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled)); }
+    if (lazy) lazy = 2;   /* after_trial stays: this pass may re-evaluate a taken trial with its matrices */
+    else {
+      const int near = (k > 0 && prev_rel <= 1e2 * tol) || (k == 0 && settled);
+      lazy = trial || near;
+      after_trial = trial && !near;
+    }
     trial = 0;
     if (lazy != 1) rc->kept_ok = 0;   /* the stored matrices are about to change */
     timing_start(PH_MATRICES);
@@ -678,48 +681,42 @@ static int newton(run_ctx *rc, real t1, real ramp)
 
 /* ---------- outputs ---------- */
 
-/* Energy balance (docs/OUTPUT.md, docs/THEORY.md). The forces of the current iterate u1, v1
- * (its last evaluation: F, Pn at t1) split into internal R = F/w + P_elem, applied
- * P = P_elem + Pn (pressure, drag, gravity, point loads) and damping D = C v1 (lumped).
- * Collective. */
-static void energy_forces(run_ctx *rc, real *R, real *P, real *D)
+/* Energy balance (docs/OUTPUT.md, docs/THEORY.md). The forces of a converged state u, v (element
+ * mode, localized) whose Q = R - P (system mode) is known, at the load magnitudes in force:
+ * applied P = P_elem + Pn (pressure, drag, gravity, point loads), internal R = Q + P, damping
+ * D = C v (lumped). Collective. */
+static void energy_forces(run_ctx *rc, const real *u, const real *v, const real *Q, real *R, real *P, real *D)
 {
-  const real w = rc->dynamic ? 1.0 + rc->alpha : 1.0;
-  ebe_load_for_elems(rc->e, rc->u1, rc->v1, rc->en_Pe);
+  ebe_load_for_elems(rc->e, u, v, rc->en_Pe);
   comm_globalize(rc->t, rc->en_Pe, 3);
   for (lidx i = 0; i < rc->n; i++) {
     P[i] = rc->en_Pe[i] + rc->Pn[i];
-    R[i] = rc->F[i] / w + rc->en_Pe[i];
-    D[i] = rc->dynamic ? rc->C[i] * rc->v1[i] : 0.0;
+    R[i] = Q[i] + P[i];
+    D[i] = rc->dynamic ? rc->C[i] * v[i] : 0.0;
   }
 }
 
 /* Step start: the forces of the converged state u0, v0 at step time 0 (Q0 holds R - P there). */
 static void energy_start(run_ctx *rc)
 {
-  if (!rc->energy_log && !rc->en_R) return;
-  if (!rc->en_R) { rc->en_R = vec(rc->n); rc->en_P = vec(rc->n); rc->en_D = vec(rc->n); rc->en_Pe = vec(rc->nl); }
-  ebe_load_for_elems(rc->e, rc->u0, rc->v0, rc->en_Pe);
-  comm_globalize(rc->t, rc->en_Pe, 3);
+  if (!rc->en_R) return;
+  energy_forces(rc, rc->u0, rc->v0, rc->Q0, rc->en_R, rc->en_P, rc->en_D);
   real ke = 0;
-  for (lidx i = 0; i < rc->n; i++) {
-    rc->en_P[i] = rc->en_Pe[i] + rc->Pn[i];
-    rc->en_R[i] = rc->Q0[i] + rc->en_P[i];
-    rc->en_D[i] = rc->dynamic ? rc->C[i] * rc->v0[i] : 0.0;
-    if (rc->dynamic) ke += 0.5 * rc->M[i] * rc->v0[i] * rc->v0[i];
-  }
+  if (rc->dynamic)
+    for (lidx i = 0; i < rc->n; i++) ke += 0.5 * rc->M[i] * rc->v0[i] * rc->v0[i];
   comm_allreduce_sum(rc->t, &ke, 1);
   rc->en_ke0 = ke;
   rc->en_wint = rc->en_wext = rc->en_wdamp = 0;
 }
 
-/* An accepted increment u0 -> u1 (before the state is taken): the trapezoidal works of the
- * three forces over u1 - u0 at the free dofs, the kinetic energy of v1, one row at time t. */
+/* An accepted increment u0 -> u1 whose Q1 = R - P is in Q0 already (before u1, v1 are taken):
+ * the trapezoidal works of the three forces over u1 - u0 at the free dofs, the kinetic energy
+ * of v1, one row at time t. */
 static void energy_accept(run_ctx *rc, real t)
 {
   if (!rc->en_R) return;
   real *R1 = rc->gwork, *P1 = rc->du, *D1 = rc->G;   /* free after the increment converged */
-  energy_forces(rc, R1, P1, D1);
+  energy_forces(rc, rc->u1, rc->v1, rc->Q0, R1, P1, D1);
   real s[4] = {0, 0, 0, 0};
   for (lidx i = 0; i < rc->n; i++) {
     if (rc->dynamic) s[3] += 0.5 * rc->M[i] * rc->v1[i] * rc->v1[i];
@@ -1144,7 +1141,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         rc->kept_ok = 0;
         sum->cutbacks++;
         timing_count(CNT_CUTBACKS, 1);
-        h = autodyn ? fmax(dt_lo, HHT_DT_SHRINK * h) : st->direct ? 0.5 * h : fmax(dt_lo, 0.5 * h);
+        h *= autodyn ? HHT_DT_SHRINK : 0.5;
+        if (!st->direct) h = fmax(dt_lo, h);
         easy = 0;
       }
       if (r != INC_OK) {
@@ -1166,12 +1164,14 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
         break;
       }
       /* accept */
+      timing_start(PH_NEWMARK);
+      const real w = 1.0 + rc->alpha;
+      for (lidx i = 0; i < n; i++) rc->Q0[i] = rc->F[i] / w - rc->Pn[i];
+      timing_stop(PH_NEWMARK);
       timing_start(PH_IO);
       energy_accept(rc, time_total + t + h);
       timing_stop(PH_IO);
       timing_start(PH_NEWMARK);
-      const real w = 1.0 + rc->alpha;
-      for (lidx i = 0; i < n; i++) rc->Q0[i] = rc->F[i] / w - rc->Pn[i];
       memcpy(rc->u0, rc->u1, (size_t)nl * sizeof(real));
       if (rc->dynamic) {
         memcpy(rc->v0, rc->v1, (size_t)nl * sizeof(real));

@@ -22,7 +22,7 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
     const set *s = &m->nsets[prints[k].nset];
     f->nset = prints[k].nset; f->freq = prints[k].freq; f->nnode = s->n;
     f->interval = prints[k].interval; f->next = history_next_time(0.0, f->interval);
-    f->u = prints[k].u; f->rf = prints[k].rf;
+    f->u = prints[k].u; f->rf = prints[k].rf; f->nc = 3 * (f->u + f->rf);
     snprintf(f->path, sizeof f->path, "%s/history-%s.csv", outdir, s->name);
     f->pos = ps_malloc((size_t)(s->n + 1) * sizeof *f->pos);
     f->lnode = ps_malloc((size_t)(s->n + 1) * sizeof *f->lnode);
@@ -30,11 +30,11 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
       lidx l = decomp_local(d, s->idx[i]);
       if (l >= 0 && l < d->nown) { f->pos[f->nmine] = (lidx)i; f->lnode[f->nmine++] = l; }
     }
-    f->sendbuf = ps_malloc((size_t)(6 * f->nmine + 1) * sizeof(real));
+    f->sendbuf = ps_malloc((size_t)(f->nc * f->nmine + 1) * sizeof(real));
     if (rank == 0) {
       f->counts = ps_malloc((size_t)nranks * sizeof(int));
       f->displs = ps_malloc((size_t)nranks * sizeof(int));
-      f->recvbuf = ps_malloc((size_t)(6 * s->n + 1) * sizeof(real));
+      f->recvbuf = ps_malloc((size_t)(f->nc * s->n + 1) * sizeof(real));
       f->recvpos = ps_malloc((size_t)(s->n + 1) * sizeof(int));
     }
     int mine = (int)f->nmine;
@@ -48,7 +48,7 @@ int history_open(MPI_Comm comm, const model *m, const decomp *d, const node_prin
     MPI_Gatherv(posi, mine, MPI_INT, f->recvpos, f->counts, f->displs, MPI_INT, 0, comm);
     free(posi);
     if (rank == 0) {
-      for (int r = 0; r < nranks; r++) { f->counts[r] *= 6; f->displs[r] *= 6; }
+      for (int r = 0; r < nranks; r++) { f->counts[r] *= f->nc; f->displs[r] *= f->nc; }
       f->fp = fopen(f->path, append ? "a" : "w");
       if (!f->fp) err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
       else if (!append && fprintf(f->fp, "time,node%s%s\n", f->u ? ",u1,u2,u3" : "", f->rf ? ",rf1,rf2,rf3" : "") < 0)
@@ -94,24 +94,24 @@ int history_write(MPI_Comm comm, const model *m, history *h, int inc, real ts, r
     const int due = f->interval > 0 ? ts >= f->next - 1e-9 * f->interval : inc % f->freq == 0;
     if (!force && !due) continue;
     if (f->interval > 0) f->next = history_next_time(ts, f->interval);
+    const int nc = f->nc;   /* per node: U's 3 values, then RF's */
     for (lidx i = 0; i < f->nmine; i++)
       for (int c = 0; c < 3; c++) {
-        f->sendbuf[6 * i + c] = u[3 * f->lnode[i] + c];
-        f->sendbuf[6 * i + 3 + c] = rf ? rf[3 * f->lnode[i] + c] : 0.0;
+        if (f->u) f->sendbuf[nc * i + c] = u[3 * f->lnode[i] + c];
+        if (f->rf) f->sendbuf[nc * i + nc - 3 + c] = rf[3 * f->lnode[i] + c];
       }
-    MPI_Gatherv(f->sendbuf, 6 * (int)f->nmine, MPI_DOUBLE, f->recvbuf, f->counts, f->displs,
+    MPI_Gatherv(f->sendbuf, nc * (int)f->nmine, MPI_DOUBLE, f->recvbuf, f->counts, f->displs,
                 MPI_DOUBLE, 0, comm);
     if (rank != 0 || err) continue;
     /* place by set position: rows in set order */
-    real *row = ps_malloc((size_t)(6 * f->nnode + 1) * sizeof(real));
+    real *row = ps_malloc((size_t)(nc * f->nnode + 1) * sizeof(real));
     for (gidx i = 0; i < f->nnode; i++)
-      memcpy(row + 6 * f->recvpos[i], f->recvbuf + 6 * i, 6 * sizeof(real));
+      memcpy(row + nc * f->recvpos[i], f->recvbuf + nc * i, (size_t)nc * sizeof(real));
     const set *s = &m->nsets[f->nset];
     for (gidx i = 0; i < f->nnode && !err; i++) {
-      const real *x = row + 6 * i;
+      const real *x = row + nc * i;
       int w = fprintf(f->fp, "%.17g,%lld", t, (long long)m->node_id[s->idx[i]]);
-      if (w >= 0 && f->u) w = fprintf(f->fp, ",%.17g,%.17g,%.17g", x[0], x[1], x[2]);
-      if (w >= 0 && f->rf) w = fprintf(f->fp, ",%.17g,%.17g,%.17g", x[3], x[4], x[5]);
+      for (int c = 0; c < nc && w >= 0; c += 3) w = fprintf(f->fp, ",%.17g,%.17g,%.17g", x[c], x[c + 1], x[c + 2]);
       if (w >= 0) w = fputc('\n', f->fp);
       if (w < 0) err = ps_error(PS_EINPUT, "cannot write %s: %s", f->path, strerror(errno));
     }

@@ -15,6 +15,7 @@ typedef struct {
   int nset, freq;
   real interval, next;   /* TIME INTERVAL and the next step time due (interval > 0) */
   int u, rf;             /* columns: U, RF */
+  int nc;                /* values per node gathered: 3 (U or RF) or 6 (both) */
   char path[1024];
   FILE *fp;              /* rank 0 */
   lidx nmine;            /* set positions whose node this rank owns */

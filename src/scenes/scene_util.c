@@ -161,11 +161,7 @@ void scene_list(FILE *out)
 const char *scene_fmt(char *buf, double x)
 {
   if (x == 0) { strcpy(buf, "0"); return buf; } /* also turns -0 into 0 */
-  for (int prec = 15; prec <= 17; prec++) {
-    snprintf(buf, 32, "%.*g", prec, x);
-    if (strtod(buf, NULL) == x) break;
-  }
-  return buf;
+  return ps_real_text(buf, x);
 }
 
 void scene_write_num(FILE *out, double x)
