@@ -37,6 +37,16 @@ unsigned int checkpoint_crc32c(unsigned int crc, const void *p, size_t n)
   return ~crc;
 }
 
+void checkpoint_seal(unsigned char *b, size_t n)
+{
+  ckpt_header h;
+  memcpy(&h, b, sizeof h);
+  h.crc = 0;
+  const unsigned int c = checkpoint_crc32c(0, &h, sizeof h);
+  h.crc = checkpoint_crc32c(c, b + sizeof h, n - sizeof h);
+  memcpy(b, &h, sizeof h);
+}
+
 /* ---- fingerprint: FNV-1a over the values a restart must find unchanged ---- */
 static unsigned long long fnv(unsigned long long h, const void *p, size_t n)
 {

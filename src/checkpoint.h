@@ -48,6 +48,10 @@ typedef struct {
 /* CRC-32C (Castagnoli, reflected polynomial 0x82F63B78) of p[n], continuing from crc
  * (0 to start): checkpoint_crc32c(0, "123456789", 9) = 0xE3069283. */
 unsigned int checkpoint_crc32c(unsigned int crc, const void *p, size_t n);
+/* Give a whole checkpoint file's bytes b[n] (n >= sizeof(ckpt_header)) the checksum a writer
+ * would have given them, in place: for tests and fuzzing that edit a header and want the range
+ * checks, not the CRC, to answer. */
+void checkpoint_seal(unsigned char *b, size_t n);
 
 /* Fingerprint of what a restart must not change: geometry, connectivity, element types,
  * prestress, materials, sections, sets used by them, model-level boundary conditions,

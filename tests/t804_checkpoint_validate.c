@@ -38,16 +38,6 @@ static unsigned char *slurp(const char *path, size_t *n)
   return b;
 }
 
-/* the checksum a writer would have given these bytes */
-static void reseal(unsigned char *b, size_t n)
-{
-  ckpt_header h;
-  memcpy(&h, b, sizeof h);
-  h.crc = 0;
-  unsigned int c = checkpoint_crc32c(0, &h, sizeof h);
-  h.crc = checkpoint_crc32c(c, b + sizeof h, n - sizeof h);
-  memcpy(b, &h, sizeof h);
-}
 
 /* write b[n] as the bad checkpoint and restart from it: exit 1 and `want` in the message */
 static void refused(const char *what, const unsigned char *b, size_t n, const char *want, const char *deckp)
@@ -65,7 +55,7 @@ static void refused(const char *what, const unsigned char *b, size_t n, const ch
 /* a copy of the intact image with one field set (and resealed) */
 #define CASE(what, off, type, value, want) do { \
     unsigned char *c_ = malloc(img_n); memcpy(c_, img, img_n); \
-    type v_ = (value); memcpy(c_ + (off), &v_, sizeof v_); reseal(c_, img_n); \
+    type v_ = (value); memcpy(c_ + (off), &v_, sizeof v_); checkpoint_seal(c_, img_n); \
     refused(what, c_, img_n, want, deck); free(c_); } while (0)
 
 int main(int argc, char **argv)

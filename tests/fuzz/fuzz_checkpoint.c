@@ -32,14 +32,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   size_t n = size - 1;
   unsigned char *b = malloc(n + 1);
   memcpy(b, data + 1, n);
-  if ((data[0] & 1) && n >= sizeof(ckpt_header)) {
-    ckpt_header h;
-    memcpy(&h, b, sizeof h);
-    h.crc = 0;
-    unsigned int c = checkpoint_crc32c(0, &h, sizeof h);
-    h.crc = checkpoint_crc32c(c, b + sizeof h, n - sizeof h);
-    memcpy(b, &h, sizeof h);
-  }
+  if ((data[0] & 1) && n >= sizeof(ckpt_header)) checkpoint_seal(b, n);
   FILE *f = fopen(path, "wb");
   if (!f) abort();
   if (n && fwrite(b, 1, n, f) != n) abort();
