@@ -20,7 +20,10 @@ err() { echo "t450_timing_json: $*"; fail=1; }
 # the airbag 30 steps: with the Eisenstat-Walker default its 10 took ~43 ms on 1 rank x 2
 # threads, and the ~2 ms of untimed start-up and teardown missed the 5 % by 0.03 %
 "$PARASOL" gen airbag --n 8 --steps 30 > "$dir/a.inp" || exit 1
-"$PARASOL" gen catenary --steps 200 > "$dir/c.inp" || exit 1
+# the catenary of 80 elements, not 20: the timing module's own clock reads between phases cost
+# ~25 us per increment, 6 % of the 20-element chain's increments with the Eisenstat-Walker
+# default (94-95 % timed, measured) and 1.5 % of these
+"$PARASOL" gen catenary --steps 200 --n 80 > "$dir/c.inp" || exit 1
 # the mixed deck run 40 steps instead of its 10: its 10 took ~6 ms, and the ~0.3 ms of
 # untimed start-up (allocation, first touch, the header) once made a fresh clone's first
 # run miss the 5 % by 0.4 % (phases 5.63 ms, Total 5.93 ms)
@@ -98,6 +101,6 @@ run() { # label np threads deck
 run a1 1 1 "$dir/a.inp";  check "$dir/a1.json" 1 1 30 130 128 "$dir/a1.log" 1 0
 run a2 2 1 "$dir/a.inp";  check "$dir/a2.json" 2 1 30 130 128 "$dir/a2.log" 1 0
 run a12 1 2 "$dir/a.inp"; check "$dir/a12.json" 1 2 30 130 128 "$dir/a12.log" 1 0
-run c1 1 1 "$dir/c.inp";  check "$dir/c1.json" 1 1 200 21 20 "$dir/c1.log" 0 1
+run c1 1 1 "$dir/c.inp";  check "$dir/c1.json" 1 1 200 81 80 "$dir/c1.log" 0 1
 run m2 2 1 "$dir/m.inp";  check "$dir/m2.json" 2 1 40 34 29 "$dir/m2.log" 1 1
 exit $fail
