@@ -124,7 +124,7 @@ unsigned long long checkpoint_fingerprint(const model *m)
   for (int s = 0; s < m->nstep; s++) {
     const step *st = &m->steps[s];
     FNV_VAL(h, st->kind); FNV_VAL(h, st->alpha); FNV_VAL(h, st->dt); FNV_VAL(h, st->total);
-    FNV_VAL(h, st->direct); FNV_VAL(h, st->dt_min); FNV_VAL(h, st->dt_max); FNV_VAL(h, st->err_tol);
+    FNV_VAL(h, st->direct); FNV_VAL(h, st->dt_min); FNV_VAL(h, st->dt_max); FNV_VAL(h, st->err_tol); FNV_VAL(h, st->newton_target);
     h = fnv_bcs(h, st->nbc, st->bcs);
     FNV_VAL(h, st->ncload);
     for (gidx i = 0; i < st->ncload; i++) {

@@ -25,7 +25,9 @@ typedef struct {
   int step;                 /* deck step index being run */
   long long inc;            /* increments done in that step */
   real t, dt;               /* step time reached, current increment size */
-  int easy;                 /* consecutive easy increments (growth rule) */
+  int easy;                 /* growth rule: consecutive easy increments (DIRECT and static
+                             * steps); in automatic dynamic steps the Newton count of the last
+                             * NEWTON TARGET cut (0: none) */
   long long total_inc;      /* increments in the whole run (names the file) */
   long long newton, gmres, cutbacks;
   int nframe;               /* VTK frames written so far */

@@ -103,7 +103,7 @@ static const keyword_def deck_keywords[] = {
   [K_AMPLITUDE] = {"AMPLITUDE", W_ANY, {"NAME"}},
   [K_STEP]      = {"STEP", W_MODEL, {"NLGEOM", "NAME", "INC"}},
   [K_ENDSTEP]   = {"END STEP", W_STEP, {0}},
-  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, {"ALPHA", "DIRECT!", "ERROR TOL"}},
+  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, {"ALPHA", "DIRECT!", "ERROR TOL", "NEWTON TARGET"}},
   [K_STATIC]    = {"STATIC", W_STEP, {"DIRECT!"}},
   [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
   [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
@@ -1478,6 +1478,11 @@ static int kw_begin(deck *d)
       CALL(parse_real(d, v, "ERROR TOL", &st->err_tol));
       if (!(st->err_tol > 0 && st->err_tol <= 1))
         return ERR("ERROR TOL=%s must lie in (0, 1] (the local error per increment, relative)", rtxt(st->err_tol).s);
+    }
+    if (d->kw == K_DYNAMIC && (v = param_get(d, "NEWTON TARGET"))) {
+      if (st->direct)
+        return ERR("NEWTON TARGET steers automatic increments; DIRECT fixes them: give one or the other");
+      CALL(parse_int(d, v, "NEWTON TARGET", 1, 1000, &st->newton_target));
     }
     break;
   }

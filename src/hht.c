@@ -84,6 +84,8 @@ typedef struct {
                                 * solve with them); 0 after a cut-back, a new step or a checkpoint */
   real disp_floor;             /* smallest displacement scale of the correction test (below) */
   real model_size;             /* reference bounding-box diagonal (absurd states, HHT_ABSURD) */
+  real corr_tol;               /* automatic dynamic increments: NEWTON_CORRECTION_FRACTION x ERROR TOL
+                                * (the correction test's floor); 0 otherwise */
   int precond_auto;            /* the step's block Jacobi is the default: may fall back to AMG */
   int fell_back;               /* it did (until the step's end or the next checkpoint) */
   int step_of_so;              /* the step rc->so belongs to */
@@ -187,11 +189,12 @@ real hht_local_error2(const hht_params *p, lidx n, const real *a0, const real *a
   return s;
 }
 
-real hht_dt_factor(real r, int newton_its, int max_iter, int cut)
+real hht_dt_factor(real r, int newton_its, int max_iter, int target, int cut)
 {
   real f = r > 0 ? 0.9 * pow(r, -1.0 / 3.0) : HHT_DT_GROW;
   f = fmin(HHT_DT_GROW, fmax(HHT_DT_SHRINK, f));
   if (cut || 2 * newton_its > max_iter) f = fmin(f, 1.0);
+  if (target > 0 && newton_its > target) f = fmin(f, fmax(HHT_DT_SHRINK, (real)target / newton_its));
   return f;
 }
 
@@ -555,6 +558,9 @@ static int newton(run_ctx *rc, real t1, real ramp)
   timing_stop(PH_NEWMARK);
   real ref = 0, dun = 0, incn = 0;
   const real tol = rc->so.newton_tol;
+  /* the correction test's tolerance: NEWTON TOL, or in an automatic dynamic increment the
+   * looser of it and NEWTON_CORRECTION_FRACTION x ERROR TOL (rc->corr_tol, set per step) */
+  const real ctol = fmax(tol, rc->corr_tol);
   /* TANGENT=KEPT: the last increment took one Newton solve (a settled structure, whose
    * predictor is likely within a few tolerances): the predictor's residual comes first,
    * alone, and the last matrices may solve for its correction (below) */
@@ -619,7 +625,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
     const real dscale = fmax(incn, rc->disp_floor);
     int conv = rn <= 1e-300 ||
                (rn <= 1e-3 * tol * ref && (k == 0 || dun <= sqrt(tol) * dscale || rn <= 1e-6 * prev_rel * ref)) ||
-               (k > 0 && rn <= tol * ref && dun <= tol * dscale);
+               (k > 0 && rn <= tol * ref && dun <= ctol * dscale);
     if (conv) return absurd(rc) ? INC_ABSURD : INC_OK;
     /* Backtracking: a Newton step that multiplied the residual (a flat membrane's first
      * step overshoots by orders of magnitude) is halved, up to 6 times, until the
@@ -721,7 +727,7 @@ static int newton(run_ctx *rc, real t1, real ramp)
        * half-step stays, as one is usually enough: the airbag's GMRES iterations grew by a
        * third when every polish was targeted) */
       if (k > 0 && rn <= tol * ref && dun > 0 && polished++ > 0) {
-        const real target = tol * fmax(incn, rc->disp_floor);
+        const real target = ctol * fmax(incn, rc->disp_floor);
         eta = fmax(rc->so.gmres_tol, fmin(eta, 0.5 * target / dun));
       }
       rc->eta_prev = eta;
@@ -1167,6 +1173,8 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
     step_dt_bounds(st, &dt_lo, &dt_hi);
     const int autodyn = rc->dynamic && !st->direct;
     const real err_tol = st->err_tol > 0 ? st->err_tol : STEP_ERROR_TOL_DEFAULT;
+  const int newton_target = st->newton_target > 0 ? st->newton_target : STEP_NEWTON_TARGET_DEFAULT;
+  rc->corr_tol = autodyn ? NEWTON_CORRECTION_FRACTION * err_tol : 0.0;
     real t = 0, T = st->total, dt = st->dt;
     const real dt_max = st->direct ? st->dt : dt_hi;
     long long inc = 0;
@@ -1228,7 +1236,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
             rejected++;
             timing_count(CNT_REJECTED, 1);
             rc->kept_ok = 0;
-            h = fmax(dt_lo, h * hht_dt_factor(est, rc->newton_its_inc, rc->so.max_iter, 1));
+            h = fmax(dt_lo, h * hht_dt_factor(est, rc->newton_its_inc, rc->so.max_iter, newton_target, 1));
             if (rejected > 20) { r = INC_ERROR; break; }
             continue;
           }
@@ -1289,19 +1297,31 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
       sum->gmres += rc->gmres_its_inc;
       sum->final_residual = rc->last_res;
       timing_count(CNT_STEPS, 1);
-      /* grow back after easy increments */
-      /* easy: converged without a cut and with a quarter of the iteration budget to spare
-       * (a fast transient like the airbag needs ~14 of 20 at every increment: a stricter
-       * rule would leave it at the cut increment for good); one iteration always counts,
-       * or MAX ITER=1 would never grow back */
-      if (cut == 0 && (4 * rc->newton_its_inc <= 3 * rc->so.max_iter || rc->newton_its_inc <= 1)) easy++; else easy = 0;
       if (autodyn) {
-        const real f = hht_dt_factor(est, rc->newton_its_inc, rc->so.max_iter, cut > 0);
+        /* NEWTON TARGET: an increment of more Newton iterations than the target makes the next
+         * one smaller, unless the last such cut gave this same count (a count that smaller
+         * increments do not lower, such as the airbag's 4 from its predictor: the increment is
+         * then held, not cut again). easy holds the count of that last cut here (0: none;
+         * checkpointed, so that a restart takes the same increments). */
+        const int nw = rc->newton_its_inc;
+        int tg = newton_target, hold = 0;
+        if (nw > tg) {
+          if (easy == nw) { tg = 0; hold = 1; } else easy = nw;
+        } else easy = 0;
+        real f = hht_dt_factor(est, nw, rc->so.max_iter, tg, cut > 0);
+        if (hold) f = fmin(f, 1.0);
         real next = h * f;
         if (h < h_plan && cut == 0 && rejected == 0) next = fmax(next, h_plan * fmin(f, 1.0));   /* clipped to land on an output time */
         dt = fmin(dt_hi, fmax(dt_lo, next));
-      } else if (cut > 0) dt = h;
-      else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
+      } else {
+        /* grow back after easy increments. easy: converged without a cut and with a quarter of
+         * the iteration budget to spare (a fast transient like the airbag needs ~14 of 20 at
+         * every increment: a stricter rule would leave it at the cut increment for good); one
+         * iteration always counts, or MAX ITER=1 would never grow back */
+        if (cut == 0 && (4 * rc->newton_its_inc <= 3 * rc->so.max_iter || rc->newton_its_inc <= 1)) easy++; else easy = 0;
+        if (cut > 0) dt = h;
+        else if (easy >= 3 && dt < dt_max) { dt = fmin(2 * dt, dt_max); easy = 0; }
+      }
       timing_start(PH_IO);
       /* the last increment of a step is always printed: with cut-backs the increment count
        * need not be a multiple of the frequency, and the final state must be there */

@@ -42,15 +42,17 @@ void hht_nodal_diagonal(const hht_params *p, lidx n, const real *M, const real *
  * local sum of e_i^2 over the dofs that are not fixed (the caller reduces over ranks). */
 real hht_local_error2(const hht_params *p, lidx n, const real *a0, const real *a1, const unsigned char *fixed);
 /* The increment's error ratio r = |e| / (tol max(|u1 - u0|, floor)) and the factor of the next
- * increment: f = 0.9 r^(-1/3), within [HHT_DT_SHRINK, HHT_DT_GROW], and at most 1 after an
- * increment whose Newton needed more than half of MAX ITER (max_iter) or that was cut back.
- * r > 1 rejects the increment (the caller retries with dt f). r = 0 gives HHT_DT_GROW. */
+ * increment: f = 0.9 r^(-1/3), within [HHT_DT_SHRINK, HHT_DT_GROW], at most 1 after an
+ * increment whose Newton needed more than half of MAX ITER (max_iter) or that was cut back, and
+ * at most target / newton_its (not below HHT_DT_SHRINK) after one that needed more than
+ * target iterations (target 0: no such bound). r > 1 rejects the increment (the caller
+ * retries with dt f). r = 0 gives HHT_DT_GROW. */
 /* An increment whose converged displacement exceeds HHT_ABSURD times the model's size (its
  * reference bounding-box diagonal) fails as absurd (docs/THEORY.md). */
 #define HHT_ABSURD 1000.0
 #define HHT_ABSURD_TEXT "1000"
 #define HHT_DT_GROW 2.0
 #define HHT_DT_SHRINK 0.25
-real hht_dt_factor(real r, int newton_its, int max_iter, int cut);
+real hht_dt_factor(real r, int newton_its, int max_iter, int target, int cut);
 
 #endif

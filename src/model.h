@@ -174,6 +174,8 @@ typedef struct {
                              * step_dt_bounds) */
   real err_tol;             /* *DYNAMIC, ERROR TOL=: local error tolerance of automatic increments
                              * (0: STEP_ERROR_TOL_DEFAULT) */
+  int newton_target;        /* *DYNAMIC, NEWTON TARGET=: Newton iterations an automatic increment
+                             * aims at (0: STEP_NEWTON_TARGET_DEFAULT) */
   int max_inc;              /* *STEP, INC=: the most increments the deck allows (0: not given);
                              * read and kept, not enforced (docs/INPUT.md *STEP) */
   solver_opts solver;
@@ -187,6 +189,13 @@ typedef struct {
 
 /* Local error tolerance of automatic dynamic increments (docs/THEORY.md "Automatic increments") */
 #define STEP_ERROR_TOL_DEFAULT 1e-2
+/* Newton iterations an automatic dynamic increment aims at: one that took more makes the next
+ * one smaller by target/iterations (docs/THEORY.md "Automatic increments") */
+#define STEP_NEWTON_TARGET_DEFAULT 3
+/* The correction part of Newton's test in an automatic dynamic increment: |du| within the
+ * looser of NEWTON TOL and this fraction of ERROR TOL times the increment |u1 - u0| (the
+ * residual part stays NEWTON TOL; docs/THEORY.md "Automatic increments") */
+#define NEWTON_CORRECTION_FRACTION 0.02
 /* The bounds of automatic increments in force for step st: dt_min (default min(dt, 1e-5 total)),
  * dt_max (default total) */
 void step_dt_bounds(const step *st, real *dt_min, real *dt_max);

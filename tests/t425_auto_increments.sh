@@ -5,7 +5,10 @@
 #    r = dt^2 (beta - 1/6) |a1 - a0| / (ERROR TOL max(|u1 - u0|, floor)), computed here from the
 #    history of u alone (floor = 1e-3 x bounding-box diagonal x sqrt(nodes));
 #  - every increment follows the controller: after an accepted one dt' = dt min(2, max(1/4,
-#    0.9 r^-1/3)) within [dt_min, dt_max]; after a rejected one (r > 1) the retry has that dt;
+#    0.9 r^-1/3)) within [dt_min, dt_max], at most dt (newton > MAX ITER / 2) and at most
+#    dt max(1/4, NEWTON TARGET / newton) (newton > NEWTON TARGET; held at dt instead when the
+#    last such cut gave the same count), with the default target and with NEWTON TARGET=2;
+#    after a rejected one (r > 1) the retry has that dt, at most dt;
 #  - a start with too large an increment (0.004 s: r = 13) is rejected, and no output holds a rejected state:
 #    the history's times are exactly the accepted increments';
 #  - bad bounds are deck errors (the corpus has them); the same deck with DIRECT takes the
@@ -18,42 +21,58 @@
 #    1e-8 of 1 rank's (NEWTON TOL is 1e-6: round-off of the rank count, not the increments)
 . tests/lib.sh
 . tests/hist_cmp.sh
-deck() { # $1: *DYNAMIC line, $2: data line, $3: print line
-  oscillator_model
+deck() { # $1: *DYNAMIC line, $2: data line, $3: print line; VEL: the tip's initial velocity (1 m/s)
+  oscillator_model | sed "s/^2, 1, 1\$/2, 1, ${VEL:-1}/"
   printf '*STEP\n%s\n%s\n%s\nU\n*END STEP\n' "$1" "$2" "$3"
 }
 TOL=1e-3
-deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL" "0.004, 0.2, 1e-6, 0.004" "*NODE PRINT, NSET=END, FREQUENCY=1" > "$T/a.inp"
-"$PARASOL" run "$T/a.inp" --quiet --out "$T/a" || fail "automatic run failed"
-L="$T/a/increments.csv"; H="$T/a/history-END.csv"
-head -n 1 "$L" | grep -qx "step,increment,time,dt,newton,gmres,error,status" || fail "increments.csv header: $(head -n 1 "$L")"
-grep -q ",rejected$" "$L" || fail "the 0.004 s start was not rejected"
-[ "$(grep -c ',accepted$' "$L")" -eq "$(($(wc -l < "$H") - 1))" ] || fail "history rows != accepted increments"
-# the history's times are the accepted times, in order (no rejected state written)
-grep ',accepted$' "$L" | cut -d, -f3 > "$T/acc"; tail -n +2 "$H" | cut -d, -f1 > "$T/hist"
-cmp -s "$T/acc" "$T/hist" || fail "history times differ from the accepted increments"
-# estimator and controller, row by row
-awk -F, -v tol=$TOL -v H="$H" '
-  BEGIN { L = 1; EA = 1e4; m = 1; floor = 1e-3 * 1 * sqrt(2); c = 0.25 - 1.0 / 6;
-          u[0] = 0; n = 0; getline line < H
-          while ((getline line < H) > 0) { split(line, f, ","); n++; u[n] = f[3] }
-          a[0] = 0 }   # at rest at x = L: a0 = 0
-  function acc(x,   l, Eg) { l = L + x; Eg = (l * l - L * L) / (2 * L * L); return -EA * Eg * l / L / m }
-  function fac(r,   f) { f = r > 0 ? 0.9 * r ^ (-1.0 / 3) : 2; if (f > 2) f = 2; if (f < 0.25) f = 0.25; return f }
-  function clampdt(x) { if (x > 0.004) x = 0.004; if (x < 1e-6) x = 1e-6; return x }
-  NR == 1 { next }
-  { t = $3; dt = $4; r = $7; st = $8 }
-  expect != "" && t < 0.2 * (1 - 1e-12) && dt < 0.2 - tprev - 1e-12 {
-    if (abs(dt - expect) > 1e-12 * expect) { printf "row %d: dt %.17g, controller %.17g\n", NR, dt, expect; bad = 1 } }
-  st == "accepted" {
-    k++; a1 = acc(u[k]); du = u[k] - u[k - 1]; if (du < 0) du = -du
-    d = a1 - a[k - 1]; if (d < 0) d = -d
-    re = dt * dt * c * d / (tol * (du > floor ? du : floor))
-    if (abs(re - r) > 2e-5 * re + 1e-12) { printf "row %d: error %.6e, formula %.6e\n", NR, r, re; bad = 1 }
-    a[k] = a1; tprev = t; expect = clampdt(dt * fac(r)) }
-  st == "rejected" { expect = clampdt(dt * fac(r)); if (fac(r) > 1) expect = dt }
-  function abs(x) { return x < 0 ? -x : x }
-  END { if (k < 20) { print "only " k " increments"; bad = 1 } exit bad }' "$L" || fail "estimator or controller"
+# controller DECK_PARAMS TARGET: an automatic run of the oscillator, its estimator and controller
+# checked row by row (TARGET: the NEWTON TARGET in force; MAX ITER is 20)
+controller() {
+  deck "*DYNAMIC, ALPHA=0, ERROR TOL=$TOL$1" "0.004, 0.2, 1e-6, 0.004" "*NODE PRINT, NSET=END, FREQUENCY=1" > "$T/a.inp"
+  rm -rf "$T/a"
+  "$PARASOL" run "$T/a.inp" --quiet --out "$T/a" || fail "automatic run failed ($1)"
+  L="$T/a/increments.csv"; H="$T/a/history-END.csv"
+  head -n 1 "$L" | grep -qx "step,increment,time,dt,newton,gmres,error,status" || fail "increments.csv header: $(head -n 1 "$L")"
+  grep -q ",rejected$" "$L" || fail "the 0.004 s start was not rejected"
+  [ "$(grep -c ',accepted$' "$L")" -eq "$(($(wc -l < "$H") - 1))" ] || fail "history rows != accepted increments"
+  # the history's times are the accepted times, in order (no rejected state written)
+  grep ',accepted$' "$L" | cut -d, -f3 > "$T/acc"; tail -n +2 "$H" | cut -d, -f1 > "$T/hist"
+  cmp -s "$T/acc" "$T/hist" || fail "history times differ from the accepted increments"
+  # estimator and controller, row by row; the Newton count is the increments.csv column
+  awk -F, -v tol=$TOL -v H="$H" -v target="$2" '
+    BEGIN { L = 1; EA = 1e4; m = 1; floor = 1e-3 * 1 * sqrt(2); c = 0.25 - 1.0 / 6;
+            u[0] = 0; n = 0; getline line < H
+            while ((getline line < H) > 0) { split(line, f, ","); n++; u[n] = f[3] }
+            a[0] = 0 }   # at rest at x = L: a0 = 0
+    function acc(x,   l, Eg) { l = L + x; Eg = (l * l - L * L) / (2 * L * L); return -EA * Eg * l / L / m }
+    function fac(r, nw, cut, target,   f, g) { f = r > 0 ? 0.9 * r ^ (-1.0 / 3) : 2; if (f > 2) f = 2; if (f < 0.25) f = 0.25
+      if ((cut || 2 * nw > 20) && f > 1) f = 1
+      if (nw > target) { g = target / nw; if (g < 0.25) g = 0.25; if (f > g) f = g }
+      return f }
+    function clampdt(x) { if (x > 0.004) x = 0.004; if (x < 1e-6) x = 1e-6; return x }
+    NR == 1 { next }
+    { t = $3; dt = $4; nw = $5; r = $7; st = $8 }
+    expect != "" && t < 0.2 * (1 - 1e-12) && dt < 0.2 - tprev - 1e-12 {
+      if (abs(dt - expect) > 1e-12 * expect) { printf "row %d: dt %.17g, controller %.17g\n", NR, dt, expect; bad = 1 } }
+    st == "accepted" {
+      k++; a1 = acc(u[k]); du = u[k] - u[k - 1]; if (du < 0) du = -du
+      d = a1 - a[k - 1]; if (d < 0) d = -d
+      re = dt * dt * c * d / (tol * (du > floor ? du : floor))
+      if (abs(re - r) > 2e-5 * re + 1e-12) { printf "row %d: error %.6e, formula %.6e\n", NR, r, re; bad = 1 }
+      # the bound holds (no cut, no growth) when the last cut gave this same count
+      tg = target; hold = 0
+      if (nw > target) { if (last == nw) { tg = 1e9; hold = 1 } else { last = nw; slowed++ } } else last = 0
+      a[k] = a1; tprev = t; q = fac(r, nw, 0, tg); if (hold && q > 1) q = 1; expect = clampdt(dt * q) }
+    st == "rejected" { expect = clampdt(dt * fac(r, nw, 1, target)) }
+    function abs(x) { return x < 0 ? -x : x }
+    END { if (k < 20) { print "only " k " increments"; bad = 1 }
+          if (target == 2 && slowed < 2) { print "NEWTON TARGET=2 bounded only " slowed + 0 " increments"; bad = 1 }
+          exit bad }' "$L" || fail "estimator or controller ($1)"
+}
+controller "" 4                     # the default NEWTON TARGET
+# at 30 m/s some increments take 3 Newton iterations (at 1 m/s all take 2): each slows the next
+VEL=30; controller ", NEWTON TARGET=2" 2; VEL=1
 # DIRECT: the deck's increment, every increment
 deck "*DYNAMIC, ALPHA=0, DIRECT" "0.002, 0.2" "*NODE PRINT, NSET=END, FREQUENCY=1" > "$T/d.inp"
 "$PARASOL" run "$T/d.inp" --quiet --out "$T/d" || fail "DIRECT run failed"

@@ -191,6 +191,8 @@ case("increment_five_fields", mk(B, sub={19: "@@0.01, 1, 1e-5, 0.1, 2"}), "*DYNA
 case("direct_with_bounds", mk(B, sub={18: "*DYNAMIC, DIRECT", 19: "@@0.01, 1, 1e-5"}), "*DYNAMIC data line has 3 values; expected 2 with DIRECT: time increment, step time", "DIRECT and bounds")
 case("error_tol_zero", mk(B, sub={18: "@@*DYNAMIC, ERROR TOL=0"}), "ERROR TOL=0 must lie in (0, 1] (the local error per increment, relative)", "ERROR TOL = 0")
 case("error_tol_with_direct", mk(B, sub={18: "@@*DYNAMIC, DIRECT, ERROR TOL=0.01"}), "ERROR TOL sets the accuracy of automatic increments; DIRECT fixes them: give one or the other", "ERROR TOL with DIRECT")
+case("newton_target_zero", mk(B, sub={18: "@@*DYNAMIC, NEWTON TARGET=0"}), "NEWTON TARGET 0 is out of range 1..1000", "NEWTON TARGET = 0")
+case("newton_target_with_direct", mk(B, sub={18: "@@*DYNAMIC, DIRECT, NEWTON TARGET=4"}), "NEWTON TARGET steers automatic increments; DIRECT fixes them: give one or the other", "NEWTON TARGET with DIRECT")
 case("output_frequency_and_interval", mk(B, ins={19: ["@@*OUTPUT, FREQUENCY=2, TIME INTERVAL=0.1"]}), "*OUTPUT takes FREQUENCY= or TIME INTERVAL=, not both", "both output controls")
 case("node_print_interval_negative", mk(B, ins={19: ["@@*NODE PRINT, NSET=ALL, TIME INTERVAL=-1", "U"]}, sub={1: "*NODE, NSET=ALL"}), "TIME INTERVAL=-1 must be > 0", "negative print interval")
 case("node_print_variable_twice", mk(B, ins={19: ["*NODE PRINT, NSET=ALL", "@@U, RF, u"]}, sub={1: "*NODE, NSET=ALL"}), "*NODE PRINT variable u is listed twice", "U twice")
