@@ -10,7 +10,8 @@
 #  - every committed NAME.png under experiments/ has its sidecar;
 #  - where gnuplot is installed: experiments/{accuracy,speedup,hybrid,stability,peers,balance,opening}/plot.sh,
 #    run on the committed results into a scratch folder, redraw every plot that has a sidecar, from
-#    files with the checksums the sidecar gives (the PNG bytes are not compared across machines);
+#    files with the checksums the sidecar gives (the PNG bytes are not compared across machines),
+#    but experiments/opening/frames.png (frames.sh, from a run's frames, which are not committed);
 #  - experiments/table2/table2.png has one, naming results/table2.json and results/table2.csv;
 #  - where jq is installed: experiments/table2/run.sh run on the committed JSON alone
 #    (JSON=..., no plot) writes the committed table2.csv byte for byte.
@@ -48,6 +49,9 @@ if command -v gnuplot >/dev/null 2>&1; then
     OUT=experiments/$e/results PLOTS="$T/p-$e" sh experiments/$e/plot.sh > "$T/p.log" 2>&1 ||
       { cat "$T/p.log"; fail "experiments/$e/plot.sh failed"; }
     for s in experiments/$e/*.png.sha256; do
+      # frames.png is drawn by frames.sh from a run's VTK frames (not committed: ~30 MB); its
+      # sidecar names the list of the frames drawn and is checked by its checksums alone
+      [ "$s" = experiments/opening/frames.png.sha256 ] && continue
       [ -f "$T/p-$e/$(basename "$s")" ] || fail "experiments/$e/plot.sh does not draw ${s%.sha256}"
       [ "$(sums "$s")" = "$(sums "$T/p-$e/$(basename "$s")")" ] ||
         fail "${s%.sha256} is not drawn from the files its sidecar names"

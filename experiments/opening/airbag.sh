@@ -4,9 +4,10 @@
 # figure (airbag.png, plot.sh).
 #   NP=2 ranks; RUNS (default: all of the list below); REF_KEEP=1 reuses results/airbag-ref.csv
 #   instead of running the reference again (~4 min).
-# The reference: fixed 2.5e-5 s, NEWTON TOL 1e-9, every GMRES solve to 1e-10. Every run prints
-# the two sheet centres (nset CENTER) every 1e-4 s of time; the error of a run is the largest
-# |u3 - u3_ref| over those times and both centres, over the reference's largest |u3|.
+# The reference: fixed 2.5e-5 s, NEWTON TOL 1e-9, every GMRES solve to 1e-10, printed every
+# 1e-4 s. Every run prints the two sheet centres (nset CENTER) every 1e-3 s of time, as the
+# study's deck does; the error of a run is the largest |u3 - u3_ref| over those 50 times and
+# both centres, over the reference's largest |u3|.
 # Writes results/airbag.csv (one row per run: command, machine, date, commit and the figures;
 # newton_all counts the iterations of rejected and cut-back attempts too, newton_per_inc is
 # the accepted increments' own),
@@ -20,7 +21,7 @@ RUNS=${RUNS:-fixed-1e-4 fixed-2e-4 auto-0.05 auto-0.02 auto-0.01 auto-0.005}
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 host="$(nproc) cores; $(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
-W=$(mktemp -d /tmp/airbag.XXXXXX); [ -n "${KEEP:-}" ] || trap 'rm -rf "$W"' EXIT
+W=$(mktemp -d /tmp/airbag.XXXXXX); [ -n "${KEEP:-}" ] && echo "run directories: $W" >&2 || trap 'rm -rf "$W"' EXIT
 now=$(date -u +%Y-%m-%dT%H:%MZ)
 mkdir -p results
 run() { # name deck -> $W/name (outputs), $W/name.json, $W/name.wall, $W/name.rc
@@ -49,8 +50,8 @@ echo "command,machine,date,commit,run,rc,wall_s,increments,newton_all,newton_acc
 for r in $RUNS; do
   kind=${r%%-*}; x=${r#*-}
   case $kind in
-    fixed) args="--dt $x --steps $(echo "0.05 / $x" | bc) --print $(echo "1e-4 / $x" | bc)" ;;
-    auto) args="--auto 1 --error-tol $x --print 1" ;;
+    fixed) args="--dt $x --steps $(awk -v x="$x" 'BEGIN { printf "%.0f", 0.05 / x }') --print $(awk -v x="$x" 'BEGIN { printf "%.0f", 1e-3 / x }')" ;;
+    auto) args="--auto 1 --error-tol $x --print 10" ;;
     *) echo "$0: unknown run $r" >&2; exit 64 ;;
   esac
   # shellcheck disable=SC2086

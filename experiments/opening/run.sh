@@ -4,13 +4,15 @@
 #   NP=2 ranks; G12_ARGS (passed to gen g12, e.g. "--gores 16 --across 1 --radial 6
 #   --line-elements 4" for the coarse canopy); RUN_ARGS (passed to parasol run, e.g.
 #   "--precond amg"); TOLS="0.05 0.025" (ERROR TOL of the G12 runs: the second checks the apex
-#   height's sensitivity); CSV (default results/g12.csv); KEEP=1 keeps the run directories.
+#   height's sensitivity); CSV (default results/g12.csv); KEEP=1 keeps the run directories;
+#   SAVE=PREFIX keeps the first tolerance's histories for plot.sh as PREFIX-{confluence,apex,
+#   energy,increments}.csv (the full G12's: SAVE=results/full-g12 CSV=results/full-g12.csv).
 # Writes CSV (one row per run: command, machine, date, commit and the figures) and appends to
 # results/run-info.txt. Wall times are only meaningful on an idle machine with NP <= cores.
 set -u
 cd "$(dirname "$0")"
 P=${PARASOL:-../../build/parasol}
-NP=${NP:-2}; TOLS=${TOLS:-0.05 0.025}; G12_ARGS=${G12_ARGS:-}; RUN_ARGS=${RUN_ARGS:-}; CSV=${CSV:-results/g12.csv}
+NP=${NP:-2}; TOLS=${TOLS:-0.05 0.025}; G12_ARGS=${G12_ARGS:-}; RUN_ARGS=${RUN_ARGS:-}; CSV=${CSV:-results/g12.csv}; SAVE=${SAVE:-}
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 host="$(nproc) cores; $(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
@@ -24,7 +26,7 @@ run() { # name deck -> wall seconds in $W/name.wall, outputs in $W/name
   echo "$(date +%s.%N) - $t0" | bc > "$W/$1.wall"
 }
 count() { tr -d '\n ' < "$1" | sed -n "s/.*\"counts\":{[^}]*\"$2\":\([0-9]*\).*/\1/p"; }
-echo "command,machine,date,commit,error_tol,rc,wall_s,t_end,increments,newton,newton_per_inc,gmres,cutbacks,rejected,ke_end_over_peak,skirt_radius_mean,skirt_radius_spread,apex_height,rf_z,load_z,balance_over_wext" > "$CSV"
+echo "command,machine,date,commit,error_tol,rc,wall_s,t_end,increments,newton,newton_per_inc,newton_accepted_per_inc,gmres,cutbacks,rejected,ke_end_over_peak,skirt_radius_mean,skirt_radius_spread,apex_height,rf_z,load_z,balance_over_wext" > "$CSV"
 for tol in $TOLS; do
   "$P" gen g12 $G12_ARGS --error-tol "$tol" > "$W/g12-$tol.inp" || exit 1
   run "g12-$tol" "$W/g12-$tol.inp"
@@ -35,7 +37,13 @@ for tol in $TOLS; do
   ke=$(awk -F, 'NR > 1 { if ($2 > m) m = $2; k = $2 } END { printf "%.3g", (m > 0 ? k / m : 0) }' "$o/energy.csv")
   bal=$(tail -n 1 "$o/energy.csv" | awk -F, '{ printf "%.3g", ($4 != 0 ? $6 / $4 : 0) }')
   fig=$(sh figures.sh "$W/g12-$tol.inp" "$o")
-  echo "gen g12 $G12_ARGS --error-tol $tol; mpirun -np $NP parasol run $RUN_ARGS,$host,$now,$commit,$tol,$(cat "$W/g12-$tol.rc"),$(cat "$W/g12-$tol.wall"),$tend,$inc,$nw,$(echo "scale=2; $nw / $inc" | bc),$gm,$cb,$rj,$ke,$fig,$bal" >> "$CSV"
+  nacc=$(awk -F, 'NR > 1 && $8 == "accepted" { n++; k += $5 } END { printf "%.2f", k / n }' "$o/increments.csv")
+  if [ -n "$SAVE" ]; then
+    cp "$o/history-CONFLUENCE.csv" "$SAVE-confluence.csv"; cp "$o/energy.csv" "$SAVE-energy.csv"
+    cp "$o/increments.csv" "$SAVE-increments.csv"; sh apex.sh "$W/g12-$tol.inp" "$o/history-VENT.csv" > "$SAVE-apex.csv"
+    SAVE=
+  fi
+  echo "gen g12 $G12_ARGS --error-tol $tol; mpirun -np $NP parasol run $RUN_ARGS,$host,$now,$commit,$tol,$(cat "$W/g12-$tol.rc"),$(cat "$W/g12-$tol.wall"),$tend,$inc,$nw,$(echo "scale=2; $nw / $inc" | bc),$nacc,$gm,$cb,$rj,$ke,$fig,$bal" >> "$CSV"
 done
 { echo "$now $commit NP=$NP G12_ARGS='$G12_ARGS' RUN_ARGS='$RUN_ARGS' TOLS='$TOLS' on $host"; } >> results/run-info.txt
 cat "$CSV"

@@ -50,7 +50,7 @@ static const scene_opt g12_opts[G_NOPT] = {
     [G_STEPS] = {"steps", OPT_INT, 6000, 1, 1e9, 0, 0, "", "time steps", NULL},
     [G_DT] = {"dt", OPT_REAL, 1e-3, 0, HUGE_VAL, 1, 0, "s", "time increment", NULL},
     [G_ALPHA] = {"alpha", OPT_REAL, -1.0 / 3.0, -1.0 / 3.0, 0, 0, 0, "", "HHT alpha (-1/3: with -0.1 the opening pumps energy into the fabric, docs/SCENES.md)", NULL},
-    [G_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (0: none)", NULL},
+    [G_OUTFREQ] = {"output-frequency", OPT_INT, 0, 0, 1e9, 0, 0, "", "VTK frame every n steps (with --auto 1: every n x --dt of time; 0: none)", NULL},
     [G_PRINT] = {"print", OPT_INT, 100, 0, 1e9, 0, 0, "", "history of nset MONITOR every n steps (0: none)", NULL},
     [G_AUTO] = {"auto", OPT_INT, 1, 0, 1, 0, 0, "", "1: automatic increments from --dt over --steps x --dt (histories every --print x --dt of time); 0: the study's fixed increments (DIRECT)", NULL},
     [G_ERRTOL] = {"error-tol", OPT_REAL, 0.05, 0, 1, 0, 0, "", "with --auto 1: ERROR TOL (0: parasol's default, 1e-2)", NULL},
@@ -204,7 +204,8 @@ static int g12_write(const double *v, FILE *out)
   }
   if (drag > 0)
     fprintf(out, "*DLOAD\nLINES, DRAG, %s, 0, 0, %s\n", scene_fmt(b[0], drag), scene_fmt(b[1], air));
-  if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
+  if (v[G_OUTFREQ] > 0 && v[G_AUTO]) fprintf(out, "*OUTPUT, TIME INTERVAL=%.15g\n", v[G_OUTFREQ] * v[G_DT]);
+  else if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
   if (v[G_PRINT] > 0) {
     scene_write_print(out, "MONITOR", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
     scene_write_print(out, "SEAMS", (int)v[G_PRINT], v[G_DT], (int)v[G_AUTO]);
