@@ -142,21 +142,21 @@ static const char *const forcing_shown[] = {"default", "fixed GMRES TOL", "Eisen
 static const char *const product_shown[] = {"default", "element by element", "assembled (local blocks)"};
 static const char *const tangent_shown[] = {"default", "fresh every iteration", "kept near convergence"};
 
-#define CHOICE(param, option, names, deck_list, option_list, field, label, shown) \
-  {param, option, names, NNAMES(names), deck_list, option_list, offsetof(solver_opts, field), label, shown}
+#define CHOICE(param, option, names, deck_list, option_list, field, label, shown, json) \
+  {param, option, names, NNAMES(names), deck_list, option_list, offsetof(solver_opts, field), label, shown, json}
 const solver_choice solver_choices[SOLVER_NCHOICE] = {
   [SOLVER_PRECOND] = CHOICE("PRECONDITIONER", "--precond", precond_names, "JACOBI, BJACOBI, TWOLEVEL or AMG",
-                            "jacobi, bjacobi, twolevel or amg", precond, "preconditioner", NULL),
+                            "jacobi, bjacobi, twolevel or amg", precond, "preconditioner", NULL, "precond"),
   [SOLVER_FORCING] = CHOICE("FORCING", "--forcing", forcing_names, "EW or FIXED", "fixed or ew", forcing,
-                            "forcing", forcing_shown),
-  [SOLVER_PREDICTOR] = CHOICE("PREDICTOR", NULL, predictor_names, "NEWMARK or TAYLOR", NULL, predictor, NULL, NULL),
+                            "forcing", forcing_shown, "forcing"),
+  [SOLVER_PREDICTOR] = CHOICE("PREDICTOR", NULL, predictor_names, "NEWMARK or TAYLOR", NULL, predictor, NULL, NULL, NULL),
   [SOLVER_PRODUCT] = CHOICE("PRODUCT", "--product", product_names, "EBE or ASSEMBLED", "ebe or assembled", product,
-                            "product", product_shown),
-  [SOLVER_GLOBALIZATION] = CHOICE("GLOBALIZATION", NULL, glob_names, "LM or BACKTRACK", NULL, globalization, NULL, NULL),
+                            "product", product_shown, "product"),
+  [SOLVER_GLOBALIZATION] = CHOICE("GLOBALIZATION", NULL, glob_names, "LM or BACKTRACK", NULL, globalization, NULL, NULL, NULL),
   [SOLVER_TANGENT] = CHOICE("TANGENT", "--tangent", tangent_names, "FRESH or KEPT", "fresh or kept", tangent,
-                            "matrices", tangent_shown),
+                            "matrices", tangent_shown, "tangent"),
   /* mass: the header says it on a line of its own, and only when it is consistent */
-  [SOLVER_MASS] = CHOICE("MASS", "--mass", mass_names, "LUMPED or CONSISTENT", "lumped or consistent", mass, NULL, NULL),
+  [SOLVER_MASS] = CHOICE("MASS", "--mass", mass_names, "LUMPED or CONSISTENT", "lumped or consistent", mass, NULL, NULL, "mass"),
 };
 #undef CHOICE
 

@@ -118,9 +118,9 @@ typedef struct {
 /* The *SOLVER choices, one row each: the deck parameter, the `parasol run` option (NULL: deck
  * only), the names by enum value (index 0, "default", is "not given" and no name one can
  * give), the lists the deck's and the command line's errors offer, the solver_opts field,
- * and the run header's label with its text per value (label NULL: not on the header's
- * line). The deck reader, the command line, the run header and the timing record's names
- * all come from this table (model.c). */
+ * the run header's label with its text per value (label NULL: not on the header's line), and
+ * the timing record's JSON key (NULL: not recorded). The deck reader, the command line, the
+ * run header and the timing record all come from this table (model.c). */
 typedef struct {
   const char *param;          /* "PRECONDITIONER" */
   const char *option;         /* "--precond" */
@@ -131,6 +131,7 @@ typedef struct {
   size_t field;               /* offsetof(solver_opts, precond) */
   const char *label;          /* "preconditioner" */
   const char *const *shown;   /* the header's text per value; NULL: the names */
+  const char *json;           /* "precond": the key of the timing JSON (NULL: not there) */
 } solver_choice;
 enum { SOLVER_PRECOND, SOLVER_FORCING, SOLVER_PREDICTOR, SOLVER_PRODUCT, SOLVER_GLOBALIZATION,
        SOLVER_TANGENT, SOLVER_MASS, SOLVER_NCHOICE };

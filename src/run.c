@@ -281,7 +281,6 @@ int run_command(int argc, char **argv)
                         a.checkpoint_every, a.restart, 10, a.cli.forcing, a.cli.product, a.cli.tangent, a.cli.mass};
   /* the first step's preconditioner, forcing and product, for the header and the timing report */
   const solver_opts so0 = solver_step_opts(&m, 0, &so);
-  const int pcode = so0.precond, fcode = so0.forcing, rcode = so0.product;
   if (rank == 0 && !a.quiet) print_header(&m, &a, &so0, nranks, nthreads, topoline, warn, bindnote);
 
   solver_summary sum;
@@ -292,17 +291,16 @@ int run_command(int argc, char **argv)
 
   gidx cnt[ELEM_NTYPES];
   model_type_counts(&m, cnt);
-  const char *pc = solver_choice_name(&solver_choices[SOLVER_PRECOND], pcode),
-             *fc = solver_choice_name(&solver_choices[SOLVER_FORCING], fcode);
-  timing_info ti = {nranks, nthreads, bound, a.balance, pc, a.deck,
+  timing_info ti = {nranks, nthreads, bound, a.balance, a.deck,
                     (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
                     {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4],
                      (long long)cnt[5], (long long)cnt[6]},
                     m.nstep ? m.steps[0].dt : 0, sum.increments,
-                    cost_all > 0 ? cost_me / cost_all : -1, fc,
-                    solver_choice_name(&solver_choices[SOLVER_PRODUCT], rcode),
-                    solver_choice_name(&solver_choices[SOLVER_TANGENT], so0.tangent),
-                    solver_choice_name(&solver_choices[SOLVER_MASS], so0.mass)};
+                    cost_all > 0 ? cost_me / cost_all : -1, 0, {{0}}};
+  for (int c = 0; c < SOLVER_NCHOICE && ti.nsolver < TIMING_MAX_SOLVER; c++)
+    if (solver_choices[c].json)
+      ti.solver[ti.nsolver++] = (timing_kv){solver_choices[c].json,
+                                            solver_choice_name(&solver_choices[c], solver_choice_get(&so0, &solver_choices[c]))};
   timing_count(CNT_MESSAGES, (double)d->trace->messages);
   timing_count(CNT_BYTES, (double)d->trace->bytes);
   /* a run that failed before its first Newton iteration (a checkpoint that cannot be read)

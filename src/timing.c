@@ -564,16 +564,12 @@ static int write_json(const char *path, const timing_info *info, const reduced *
           P, info && info->threads > 0 ? info->threads : 1,
           info && info->bind ? "true" : "false");
   json_str(f, info ? info->strategy : NULL);
-  fputs(",\n  \"precond\": ", f);
-  json_str(f, info ? info->precond : NULL);
-  fputs(",\n  \"forcing\": ", f);
-  json_str(f, info ? info->forcing : NULL);
-  fputs(",\n  \"product\": ", f);
-  json_str(f, info ? info->product : NULL);
-  fputs(",\n  \"tangent\": ", f);
-  json_str(f, info ? info->tangent : NULL);
-  fputs(",\n  \"mass\": ", f);
-  json_str(f, info ? info->mass : NULL);
+  for (int k = 0; info && k < info->nsolver && k < TIMING_MAX_SOLVER; k++) {
+    fputs(",\n  ", f);
+    json_str(f, info->solver[k].key);
+    fputs(": ", f);
+    json_str(f, info->solver[k].value);
+  }
   fputs(",\n  \"deck\": ", f);
   json_str(f, info ? info->deck : NULL);
   fprintf(f, ",\n  \"model\": {\"nodes\": %lld, \"elements\": %lld, \"equations\": %lld",

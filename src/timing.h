@@ -79,19 +79,23 @@ const char *timing_eta_text(char *buf, double elapsed, double frac);
 /* Per-thread CPU seconds in the element phase, recorded by the element loops. */
 void timing_thread_cpu(int nthreads, const double *cpu);
 
+/* One "key": "value" of the JSON (a *SOLVER choice: run.c fills them from solver_choices) */
+typedef struct { const char *key, *value; } timing_kv;
+#define TIMING_MAX_SOLVER 8
+
 /* Run parameters printed with the report and written into the JSON. */
 typedef struct {
   int ranks, threads, bind;
-  const char *strategy, *precond, *deck;
+  const char *strategy, *deck;
   long long nodes, elements, equations;
   long long elems_by_type[TIMING_NTYPES];
   double dt; long long steps;
   /* predicted element-cost share of this rank (0..1), for measured-vs-predicted; <0: none */
   double predicted_share;
-  const char *forcing;      /* "ew" or "fixed" (NULL: not given) */
-  const char *product;      /* "ebe" or "assembled" (NULL: not given) */
-  const char *tangent;      /* "fresh" or "kept" (NULL: not given) */
-  const char *mass;         /* "lumped" or "consistent" (NULL: not given) */
+  /* the solver choices in force, in order, each under its key ("precond": "bjacobi", ...;
+   * a NULL value is written as null) */
+  int nsolver;
+  timing_kv solver[TIMING_MAX_SOLVER];
 } timing_info;
 
 /* Total: the driver times every top-level section (Table 2 rows) and PH_TOTAL from start

@@ -85,7 +85,8 @@ int main(int argc, char **argv)
   timing_thread_cpu(2, thr);
   timing_stop(PH_TOTAL);
 
-  timing_info info = { size, 2, 1, "metis", "jacobi", "deck \"q\".inp", 10, 8, 24, { 0, 8, 0, 0, 0 }, 1e-4, 4, 1.0 / size, "ew", "assembled", "kept", "consistent" };
+  timing_info info = { size, 2, 1, "metis", "deck \"q\".inp", 10, 8, 24, { 0, 8, 0, 0, 0 }, 1e-4, 4, 1.0 / size, 5,
+                       { {"precond", "jacobi"}, {"forcing", "ew"}, {"product", "assembled"}, {"tangent", "kept"}, {"mass", "consistent"} } };
   char path[256];
   snprintf(path, sizeof path, "/tmp/parasol_t342_%d_%ld.json", size, (long)getpid());
   char table[16384] = "";
