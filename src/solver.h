@@ -1,5 +1,6 @@
 /* solver.h: one parasol run on one rank's part — steps, HHT-alpha / static Newton
- * increments, element-by-element GMRES, outputs. */
+ * increments, element-by-element GMRES, outputs. Implemented in driver.c, with newton.c,
+ * operator.c, residual.c and energy.c (their shared state: run_ctx.h). */
 #ifndef PARASOL_SOLVER_H
 #define PARASOL_SOLVER_H
 
