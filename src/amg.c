@@ -1,6 +1,6 @@
 /* amg.c: K_eff assembled into a parallel CSR and hypre BoomerAMG as its preconditioner.
  *
- * The matrix is the one the element-by-element product applies (hht.c op_apply):
+ * The matrix is the one the element-by-element product applies (operator.c op_apply):
  *   A_ij = sum_e K_e,ij (i, j free) + Dg_i delta_ij;  A_ij = delta_ij for a fixed row i;
  *   A_ij = 0 for a fixed column j != i  (x_j is zeroed before the product).
  * Numbering: owned nodes of rank r get contiguous global node numbers from

@@ -178,7 +178,7 @@ void ebe_set_step_loads(ebe_ctx *e, const model *m, int s)
   e->loads = ps_calloc((size_t)(st->ndload * d->nblock) + 1, sizeof *e->loads);
   for (int k = 0; k < st->ndload; k++) {
     const dload *dl = &st->dloads[k];
-    if (dl->kind == DLOAD_GRAV) continue;  /* gravity is a nodal load (hht.c) */
+    if (dl->kind == DLOAD_GRAV) continue;  /* gravity is a nodal load (residual.c) */
     const set *es = &m->elsets[dl->elset];
     for (gidx i = 0; i < es->n; i++) mark[es->idx[i]] = 1;
     for (int bi = 0; bi < d->nblock; bi++) {

@@ -2,7 +2,7 @@
  * the stored element matrices without an assembled matrix (DESIGN §4):
  *   jacobi   the study's point Jacobi, M = diag(K_eff);
  *   bjacobi  nodal block Jacobi, M = the 3x3 node-diagonal blocks of K_eff.
- * Fixed (Dirichlet) dofs get identity rows and columns, as in the operator (hht.c), so M
+ * Fixed (Dirichlet) dofs get identity rows and columns, as in the operator (operator.c), so M
  * is the block diagonal of the very matrix GMRES solves. Vectors are system mode. */
 #ifndef PARASOL_PRECOND_H
 #define PARASOL_PRECOND_H

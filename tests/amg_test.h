@@ -1,6 +1,6 @@
 /* amg_test.h: a flat membrane patch (M3D4) with a few T3D2 cables hanging from one edge,
  * read from a generated deck, partitioned, decomposed and given element matrices at a
- * stretched state; plus the element-by-element K_eff product of hht.c's op_apply, Jacobi
+ * stretched state; plus the element-by-element K_eff product of operator.c's op_apply, Jacobi
  * and the dots callback, for the AMG tests (t360-t369) and experiments/solver/bench.c. */
 #ifndef PARASOL_AMG_TEST_H
 #define PARASOL_AMG_TEST_H
@@ -172,7 +172,7 @@ static inline void patch_fix(patch *p, gidx g, int c)
   if (l >= 0 && l < p->d->nown) p->fixed[3 * l + c] = 1;
 }
 
-/* hht.c's op_apply: y = fixed ? x : K (x with fixed zeroed) + Dg x. */
+/* operator.c's op_apply: y = fixed ? x : K (x with fixed zeroed) + Dg x. */
 static inline void patch_apply(void *ctx, const real *x, real *y)
 {
   patch *p = ctx;
@@ -183,7 +183,7 @@ static inline void patch_apply(void *ctx, const real *x, real *y)
   for (lidx i = 0; i < p->n; i++) y[i] = p->fixed[i] ? x[i] : p->yl[i] + p->Dg[i] * x[i];
 }
 
-/* Jacobi diagonal as hht.c builds it. */
+/* Jacobi diagonal as the solver builds it (newton.c's Dg, precond.c's point Jacobi). */
 static inline void patch_jacobi_setup(patch *p)
 {
   ebe_diag(p->e, p->yl);

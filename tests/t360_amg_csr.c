@@ -1,6 +1,6 @@
 /* NP: 1 2 3 */
 /* t360_amg_csr: the assembled CSR of K_eff (amg_assemble) times a vector equals the
- * element-by-element product of hht.c (localize, ebe_apply, globalize, + Dg, Dirichlet
+ * element-by-element product of operator.c (localize, ebe_apply, globalize, + Dg, Dirichlet
  * rows identity and columns zeroed) to 1e-12 relative, on a stretched, waved membrane
  * patch with cables, serial and split over the ranks; again after a re-assembly with
  * other fixed dofs and another diagonal (the values are refreshed, not accumulated).
