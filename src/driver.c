@@ -620,14 +620,15 @@ static void increment_next_size(const run_ctx *rc, step_run *sr)
   const real h = sr->h;
   if (sr->autodyn) {
     /* NEWTON TARGET: an increment of more Newton iterations than the target makes the next
-     * one smaller, unless the last such cut gave this same count (a count that smaller
-     * increments do not lower, such as the airbag's 4 from its predictor: the increment is
-     * then held, not cut again). easy holds the count of that last cut here (0: none;
-     * checkpointed, so that a restart takes the same increments). */
+     * one smaller, unless the last such cut gave this same count or one more (a count that
+     * smaller increments do not lower, such as the airbag's 4-5 from its predictor: the
+     * increment is then held, not cut again, or a count flickering between k and k + 1 would
+     * cut it on every change, down to dt_min). easy holds the count of that last cut here (0:
+     * none; checkpointed, so that a restart takes the same increments). */
     const int nw = rc->newton_its_inc;
     int tg = sr->newton_target, hold = 0;
     if (nw > tg) {
-      if (sr->easy == nw) { tg = 0; hold = 1; } else sr->easy = nw;
+      if (sr->easy > 0 && nw >= sr->easy && nw <= sr->easy + 1) { tg = 0; hold = 1; } else sr->easy = nw;
     } else sr->easy = 0;
     real f = hht_dt_factor(sr->est, nw, rc->so.max_iter, tg, sr->cut > 0);
     if (hold) f = fmin(f, 1.0);

@@ -7,7 +7,7 @@
 #  - every increment follows the controller: after an accepted one dt' = dt min(2, max(1/4,
 #    0.9 r^-1/3)) within [dt_min, dt_max], at most dt (newton > MAX ITER / 2) and at most
 #    dt max(1/4, NEWTON TARGET / newton) (newton > NEWTON TARGET; held at dt instead when the
-#    last such cut gave the same count), with the default target and with NEWTON TARGET=2;
+#    last such cut was at newton or newton - 1), with the default target and with NEWTON TARGET=2;
 #    after a rejected one (r > 1) the retry has that dt, at most dt;
 #  - a start with too large an increment (0.004 s: r = 13) is rejected, and no output holds a rejected state:
 #    the history's times are exactly the accepted increments';
@@ -60,9 +60,9 @@ controller() {
       d = a1 - a[k - 1]; if (d < 0) d = -d
       re = dt * dt * c * d / (tol * (du > floor ? du : floor))
       if (abs(re - r) > 2e-5 * re + 1e-12) { printf "row %d: error %.6e, formula %.6e\n", NR, r, re; bad = 1 }
-      # the bound holds (no cut, no growth) when the last cut gave this same count
+      # the bound holds (no cut, no growth) when the last cut gave this same count or one less
       tg = target; hold = 0
-      if (nw > target) { if (last == nw) { tg = 1e9; hold = 1 } else { last = nw; slowed++ } } else last = 0
+      if (nw > target) { if (last > 0 && nw >= last && nw <= last + 1) { tg = 1e9; hold = 1 } else { last = nw; slowed++ } } else last = 0
       a[k] = a1; tprev = t; q = fac(r, nw, 0, tg); if (hold && q > 1) q = 1; expect = clampdt(dt * q) }
     st == "rejected" { expect = clampdt(dt * fac(r, nw, 1, target)) }
     function abs(x) { return x < 0 ? -x : x }
