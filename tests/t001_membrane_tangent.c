@@ -3,7 +3,7 @@
  * wrinkling), wrinkled (uniaxial, pure shear); each case checks the intended state. Slack: no
  * force at all, and K = WRINKLE_SLACK_ETA times the material stiffness of the unwrinkled law
  * at the same state (the regularized tangent; the geometric part is 0 with no stress). */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 static const membrane_sec sec0 = {1000.0, 0.3, 0.01, 1.0, 0, 0};
 

@@ -1,7 +1,7 @@
 /* t002_membrane_objectivity: rigid translation + large rotation of the current state rotates r
  * and K with it (r -> Q r, K -> Q K Q^T); rotating reference and state together does too; an
  * unstressed element moved rigidly has zero force (all membrane types, wrinkling on and off). */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 static void rotate_vec(int nn, const real Q[9], const real *a, real *b)
 { for (int k = 0; k < nn; k++) matvec3(Q, a + 3 * k, b + 3 * k); }

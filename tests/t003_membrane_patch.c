@@ -2,7 +2,7 @@
  * orientation gives at every Gauss point the analytic Green strain and SVK stress (compared
  * as principal values and invariants, since the local frame follows G1); an element aligned
  * with its frame gives the analytic components; areas match the shoelace area. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 static void principal2(real a, real b, real c, real *l1, real *l2)
 { const real m = 0.5 * (a + b), d = 0.5 * (a - b), R = sqrt(d * d + c * c); *l1 = m + R; *l2 = m - R; }

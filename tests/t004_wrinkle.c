@@ -5,7 +5,7 @@
  * equal principal strains; the point law tangent Dt = finite difference of S in the taut and
  * wrinkled states, and in the slack state S = 0 with Dt = WRINKLE_SLACK_ETA D (the tangent's
  * regularization). */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 int main(void)
 {

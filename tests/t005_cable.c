@@ -2,7 +2,7 @@
  * difference (taut, and compressed without tension-only), tension-only compressed cable gives
  * zero force and zero stiffness with the slack flag, rigid rotation of an unstretched cable
  * gives zero force, degenerate length -> KERN_INVERTED, NaN -> KERN_NONFINITE. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 static real fd_err(const real *X, const real *u, const cable_sec *s)
 {

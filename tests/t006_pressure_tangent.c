@@ -2,7 +2,7 @@
  * difference of f on curved (non-flat), distorted, deformed T3/Q4/Q9 patches; Kl is not
  * symmetric; f is linear in p; the force on a flat element is -p A n (sign by node order);
  * pressure_force_elem_valid (the solver's path, no reference check) gives the same bits. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 int main(void)
 {

@@ -2,7 +2,7 @@
  * T3, Q4, Q9, T6 or Q8 (2x2 cells per face; T3, T6: two triangles per cell): zero net force, and nodal forces f = -p dV/dx where V is
  * the signed volume (1/3) int x.n da by the node-order normal (finite difference of V). With
  * inward normals V < 0, so f = +p d|V|/dx pushes outward (how an inflated bag is meshed). */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 #define M 2
 #define NL (2 * M + 1)

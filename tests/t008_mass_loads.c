@@ -4,7 +4,7 @@
  * lumped masses positive (Q9 corners 1/36 of the total; M3D6, M3D8 by diagonal scaling: T6
  * corners 1/19, mid-sides 16/57, Q8 corners 3/76, mid-sides 4/19); gravity sums to total mass * g;
  * drag f = -c L/2 (v - v_air) per node and Cd = -df/dv by finite difference. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 int main(void)
 {

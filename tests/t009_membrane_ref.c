@@ -3,7 +3,7 @@
  * states (taut, wrinkled, slack, prestress), and force-only calls give the same r; the
  * evaluation from the cached reference geometry (membrane_geom_elem + _geo, what the solver
  * runs) gives the same bits as membrane_force_elem, and reports a degenerate reference. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 int main(void)
 {

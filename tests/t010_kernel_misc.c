@@ -2,7 +2,7 @@
  * shape tables = shape formulas at the Gauss points, partition of unity, KERN_INVERTED for
  * degenerate reference elements (collinear T3, collapsed Q4/Q9) and KERN_NONFINITE for
  * NaN/Inf in X or u, for force, stress and pressure kernels. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 int main(void)
 {

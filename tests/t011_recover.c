@@ -12,7 +12,7 @@
  *     tension-only: slack, no stress; compressed and not tension-only: E Eg l/L < 0;
  *   - a NaN displacement gives KERN_NONFINITE and a collinear triangle KERN_INVERTED, outputs 0.
  * All to 1e-12 of the largest component. */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 #include "recover.h"
 
 /* the 6 components (XX YY ZZ XY YZ XZ) of Q T Q^T, T 3x3 row-major */

@@ -4,7 +4,7 @@
  * rate; the cable's damping force is E A beta (dEg/dt) l/L, taut or slack; and the tangent with
  * v = v0 + cv (u - u0) matches central finite differences in taut, wrinkled and slack states
  * (the left-out term is O(|grad v| / cv), negligible for the small v used here). */
-#include "kernel_test.h"
+#include "lib/kernel_util.h"
 
 #define NMAX KERN_MAX_DOF
 

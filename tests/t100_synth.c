@@ -1,7 +1,7 @@
 /* t100_synth: the synthetic G12-like model the balance tests use is what they assume —
  * the study's counts in deck order, valid connectivity, every node used, one connected
  * piece (cables reach the canopy through shared nodes). */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 int main(void)
 {

@@ -1,7 +1,7 @@
 /* t101_strategies: every strategy in the table gives a valid part for every element, no
  * empty part, the same answer twice, handles nparts = 1 and nparts = nelem, and refuses
  * nparts > nelem and unknown names with a message that says what is wrong. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 static void check_one(const model *m, const char *name, int P, const balance_weights *w,
                       int *a, int *b)

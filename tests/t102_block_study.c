@@ -2,7 +2,7 @@
  * 3037 T3D2, 9 MASS in that order): at 2 ranks rank 0 gets all membranes plus 432 cables,
  * rank 1 the other 2605 cables and the 9 payloads, and the predicted cost imbalance is
  * >= 1.8. Counts per part differ by at most one for every P. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 int main(void)
 {

@@ -2,7 +2,7 @@
  * deck at P = 2, 4, 8, 16 (block is >= 1.8 there), and the quality report conserves what it
  * sums: part costs add to the total element cost, part element counts to nelem, owned nodes
  * to nnode; bytes are 24 per ghost node received plus 24 per ghost copy sent. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 #include <math.h>
 
 int main(void)

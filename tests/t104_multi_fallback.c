@@ -2,7 +2,7 @@
  * elements: the G12's 9 payloads are folded (and the note says so); a model where no type
  * has enough elements per part falls back to weighted (and says so); the result is still a
  * valid partition that balances cost and owned nodes. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 int main(void)
 {

@@ -1,7 +1,7 @@
 /* t105_owners: balance_node_owners gives every node exactly one owner among the ranks that
  * touch it, is deterministic, balances owned nodes (uniform membranes: within 0.04 + two nodes of the element imbalance; multi on the
  * G12-like deck: < 1.10), and sends untouched nodes to the least loaded ranks. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 static void check_owners(const model *m, const int *part, int P, const int *owner, gidx touched_nodes)
 {

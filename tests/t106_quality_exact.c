@@ -7,7 +7,7 @@
  * (tie, lowest), 4 -> rank 1 (fewer), 7 -> rank 0 (tie). Owned 5 and 4 (imbalance 10/9);
  * ghosts: rank 0 one (4), rank 1 two (1, 7); bytes: rank 0 receives 24, sends 48 = 72, and
  * rank 1 the same; one neighbour each. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 #include <math.h>
 
 int main(void)

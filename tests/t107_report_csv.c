@@ -2,7 +2,7 @@
  * columns the experiments read, one row per (strategy, parts), every row has as many fields
  * as the header, and the figures in a row agree with balance_quality_compute. Unknown
  * strategies are refused with the list of known ones; the table mode runs. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 int main(void)
 {

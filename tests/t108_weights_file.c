@@ -3,7 +3,7 @@
  * malformed lines are refused with file:line and what was expected, a missing default file
  * means built-in defaults while a missing named file is an error, and 'calibrated' picks the
  * cached file up. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 #include <unistd.h>
 
 static void write_text(const char *path, const char *text)

@@ -2,7 +2,7 @@
  * positive, finite costs in a sane order — a Q9 membrane dearer than a T3 and than a cable,
  * a cable dearer than a point mass — that survive a write/read round trip. (The element
  * pass it times needs MPI: a singleton MPI_Init here.) */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 #include "amg.h"
 #include "calibrate.h"
 #include <math.h>

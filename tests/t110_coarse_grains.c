@@ -11,7 +11,7 @@
  * keeps the best (worst 2.02, geometric mean over the table 0.99),
  * where one tight tolerance reached 2.92 (5 Q4 per part at 8 parts) and 2.12 (q9x17 at 32).
  * T110_VERBOSE=1 prints the table. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 static int verbose;
 

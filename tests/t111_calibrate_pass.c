@@ -9,7 +9,7 @@
  *   - the written file keeps the documented format: every line not a comment is exactly
  *     "TYPE ns"; the kernel/assembly/force-only figures are comments; it reads back to the
  *     same weights, and the extra figures stay unread (0). */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 #include "amg.h"
 #include "calibrate.h"
 #include <math.h>

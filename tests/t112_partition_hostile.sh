@@ -6,7 +6,7 @@
 # --parts entry out of range names the rule; --weights /dev/zero is refused at once with
 # its line and byte (it was read forever), a weights file with a NUL byte likewise, and
 # one of more than 1 MiB of valid lines.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 2 --steps 2 > "$T/a2.inp" || fail "gen"
 "$PARASOL" partition "$T/a2.inp" --parts "$(seq -s, 9 28)" --strategy all > "$T/all.txt" 2> "$T/err"
 rc=$?

@@ -10,7 +10,7 @@
  *     1.6 % of cost for half of weighted's node excess) of the best any partition can do.
  * The node imbalance is the one the run sees: balance_quality_compute's, from the owners of
  * balance_node_owners. */
-#include "t100_synth.h"
+#include "lib/synth_util.h"
 
 static void check_owned_by_toucher(const model *m, const int *part, int P, const char *what)
 {

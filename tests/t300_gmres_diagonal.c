@@ -1,6 +1,6 @@
 /* t300_gmres_diagonal: GMRES on diag(1..10) is exact within n iterations; with Jacobi
  * (M^-1 = A^-1) it is exact in one iteration; a nonzero initial guess is used. */
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

@@ -1,7 +1,7 @@
 /* t301_gmres_tridiag: a nonsymmetric tridiagonal system (convection-diffusion like) with a
  * known solution: full GMRES reaches rtol 1e-12 within n iterations and recovers x to 1e-10;
  * GMRES(5) restarted also converges and its reported residual is the true one. */
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

@@ -1,6 +1,6 @@
 /* t302_gmres_3x3: a dense nonsymmetric 3x3 with solution (1, -2, 3): exact in at most 3
  * iterations; GMRES(1) (positive-definite symmetric part) also converges, more slowly. */
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

@@ -4,7 +4,7 @@
  * takes at most n iterations. With x0_zero and trust_estimate (Newton's options) the same
  * solve takes the same iterations and exactly two products fewer (r0 = b, no final true
  * residual), and its true residual is within 10 % of the tolerance it reports meeting. */
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

@@ -2,7 +2,7 @@
  * more says DIVERGED_ITS honestly: exactly 20 iterations, reported residual = true residual
  * of the returned x, above the tolerance, below the initial one (GMRES never increases it). */
 #include <string.h>
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

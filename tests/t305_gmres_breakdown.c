@@ -3,7 +3,7 @@
  * converged and exact; (b) the nilpotent shift A e_i = e_{i+1} with b = e_0 (b outside the
  * range of A) breaks down with a singular Hessenberg: DIVERGED_BREAKDOWN after n iterations,
  * x stays 0, residual 1; (c) A = 0 breaks down at the first iteration. */
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

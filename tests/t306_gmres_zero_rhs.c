@@ -2,7 +2,7 @@
  * an exact initial guess converges at 0 iterations without touching x; max_it = 0 with a
  * nonzero residual is DIVERGED_ITS at 0 iterations; restart 0 is a PS_EINPUT error. */
 #include <string.h>
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 int main(void)
 {

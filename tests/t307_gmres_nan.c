@@ -1,7 +1,7 @@
 /* t307_gmres_nan: an operator that produces a NaN after a few products, and a right-hand
  * side with an Inf, both end with DIVERGED_NANORINF (a reason, not a crash or a hang);
  * x keeps the last finite iterate. */
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 static int nan_after;
 static void apply_nan(void *ctx, const real *x, real *y)

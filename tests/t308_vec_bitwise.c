@@ -6,7 +6,7 @@
  * a GMRES solve of 30000 unknowns returns the same bits for 1-4 threads. */
 #include <omp.h>
 #include <string.h>
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 static real dot_ref(lidx n, const real *x, const real *y)
 {

@@ -4,7 +4,7 @@
  * agrees with the serial solve of the whole system on every rank: same reason, iteration
  * count within 1, solution within 1e-9 relative; all ranks report the same result. */
 #include <mpi.h>
-#include "gmres_test.h"
+#include "lib/gmres_util.h"
 
 enum { NG = 300 };
 typedef struct { lidx n0, n; int *cnt, *dsp; real *full; } dist;

@@ -5,7 +5,7 @@
  * patch with cables, serial and split over the ranks; again after a re-assembly with
  * other fixed dofs and another diagonal (the values are refreshed, not accumulated).
  * The global equation and nonzero counts do not depend on the rank count. */
-#include "amg_test.h"
+#include "lib/amg_util.h"
 
 static void check_product(patch *p, amg *a, const char *what)
 {

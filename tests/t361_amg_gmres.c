@@ -6,7 +6,7 @@
  * with Jacobi, to the same solution (1e-5 relative, max norm), serial and on 2 and 3
  * ranks. The reuse rule: a fresh hierarchy wants no rebuild, a lagged one that needs
  * twice the iterations does. */
-#include "amg_test.h"
+#include "lib/amg_util.h"
 
 int main(int argc, char **argv)
 {

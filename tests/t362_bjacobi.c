@@ -14,7 +14,7 @@
  *  - block3_inverse: a nonsymmetric block times its inverse is I to 1e-13; fixed
  *    components give identity rows and columns; a singular (rank-1, cable-like) block
  *    falls back to point Jacobi and reports it. */
-#include "amg_test.h"
+#include "lib/amg_util.h"
 #include "precond.h"
 
 static void pc_apply(void *ctx, const real *x, real *y) { ebe_precond_apply(ctx, x, y); }

@@ -11,7 +11,7 @@
  *  - block Jacobi + coarse correction preconditions GMRES to the same solution as block
  *    Jacobi alone, in fewer iterations, on a 40 x 40 patch whose stiffness dominates Dg;
  *  - a fully fixed aggregate drops its modes instead of making A_c singular. */
-#include "amg_test.h"
+#include "lib/amg_util.h"
 #include "coarse.h"
 #include "precond.h"
 

@@ -9,7 +9,7 @@
  * the new matrices (values refreshed, not accumulated); the product has the same bits on 1
  * and 2 threads; the element pass that sums into the blocks itself (ebe_set_scatter, one
  * thread) gives lbsr_assemble's bits, and is refused with more threads. */
-#include "amg_test.h"
+#include "lib/amg_util.h"
 #include "lbsr.h"
 
 #include <omp.h>

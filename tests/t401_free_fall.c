@@ -1,7 +1,7 @@
 /* t401_free_fall: a payload (MASS element) falling under gravity through the whole run
  * path: HHT-alpha integrates constant acceleration exactly, so u3(t) = -g t^2/2 to
  * round-off, for alpha = 0 and -0.3, from rest and with an initial velocity. */
-#include "run_util.h"
+#include "lib/run_util.h"
 
 int main(int argc, char **argv)
 {

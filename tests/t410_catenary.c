@@ -4,7 +4,7 @@
  * state on the first and on the last element, agrees between the two ends (1e-8), equals the exact
  * discrete SVK answer 46.8188343 N within 1e-6 relative, and Irvine's elastic catenary 46.852985 N
  * within 0.1 %. */
-#include "run_util.h"
+#include "lib/run_util.h"
 #include "deck.h"
 #include "scenes/scenes.h"
 

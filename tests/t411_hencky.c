@@ -2,7 +2,7 @@
  * p a/(E t) = 1e-4) solved by the *STATIC step: the centre deflection at the end of the step is
  * within 0.5 % of Hencky's w0 = 0.65344 a (p a/(E t))^(1/3), pointing -z (normals +z, positive
  * pressure against them). a, p, E, t, nu are read back from the generated deck. */
-#include "run_util.h"
+#include "lib/run_util.h"
 #include "deck.h"
 #include "scenes/scenes.h"
 

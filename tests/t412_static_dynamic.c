@@ -9,7 +9,7 @@
  *     rad/s, decays at >= 117 1/s, so the transient left at 0.3 s is < e^-35 of the 2.6 cm
  *     deflection): the settled kink position equals the static one to 1e-8 relative;
  *   - by symmetry the kink does not move sideways (|u1| < 1e-12 m) in either run. */
-#include "run_util.h"
+#include "lib/run_util.h"
 
 static const char *deck_fmt =
   "*HEADING\nV cable, point load at the kink\n"

@@ -4,7 +4,7 @@
 # (1e308,1e308,1e308) give the histories of (0,0,-1), (0,0,-1), (0,0,1), (1,0,0) and
 # (1,1,1), byte for byte, and those differ from the run without gravity (before, the
 # squared length under/overflowed and gravity was silently dropped).
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 2 --steps 4 --print 1 > "$T/bag.inp" || fail "gen"
 grep -q '^BAG, P, ' "$T/bag.inp" || fail "the airbag deck has no 'BAG, P' load line to add gravity after"
 run() { # name direction

@@ -5,7 +5,7 @@
  * moving in plane. Both run with the defaults: on M3D6 block Jacobi leaves GMRES at its
  * 2000-iteration cap in this flat, prestress-only start and the step falls back to AMG
  * (docs/SOLVER.md; without the fallback it failed after 10 cut-backs). */
-#include "run_util.h"
+#include "lib/run_util.h"
 #include "deck.h"
 #include "scenes/scenes.h"
 #include "kernel.h"

@@ -32,7 +32,7 @@ tight() { # deck -> deck with the tight solver line after each *STEP
 cp "$(dirname "$0")/t420_mixed.inp" "$dir/m.inp" || exit 1
 for d in a h m; do tight "$dir/$d.inp" > "$dir/$d-tight.inp"; done
 
-. tests/hist_cmp.sh   # cmp_hist A B TOL
+. tests/lib/hist_cmp.sh   # cmp_hist A B TOL
 
 for d in a h m; do
   for pc in jacobi amg bjacobi twolevel jacobi-asm; do

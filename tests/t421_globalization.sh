@@ -12,7 +12,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
 fail=0
 err() { echo "t421_globalization: $*"; fail=1; }
-. tests/hist_cmp.sh
+. tests/lib/hist_cmp.sh
 
 "$PARASOL" gen airbag --n 16 --steps 30 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }
 "$PARASOL" gen hencky --n 4 > "$dir/h.inp" || { echo "gen hencky failed"; exit 1; }

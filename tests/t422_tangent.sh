@@ -18,7 +18,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
 fail=0
 err() { echo "t422_tangent: $*"; fail=1; }
-. tests/hist_cmp.sh
+. tests/lib/hist_cmp.sh
 calls() { sed -n "s/.*\"name\": \"$2\", \"calls\": *\([0-9]*\).*/\1/p" "$1"; }
 
 "$PARASOL" gen airbag --n 16 --steps 150 --print 1 > "$dir/a.inp" || { echo "gen airbag failed"; exit 1; }

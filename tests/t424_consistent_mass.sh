@@ -24,7 +24,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=1
 fail=0
 err() { echo "t424_consistent_mass: $*"; fail=1; }
-. tests/hist_cmp.sh
+. tests/lib/hist_cmp.sh
 
 # first down-crossing of column COL after a positive value, linearly interpolated
 crossing() {

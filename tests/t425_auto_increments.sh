@@ -19,8 +19,8 @@
 #  - a small automatic airbag (gen airbag --n 8 --auto 1): 1 and 2 threads give the same
 #    increments and histories bit for bit, 2 and 3 ranks the same increments and histories within
 #    1e-8 of 1 rank's (NEWTON TOL is 1e-6: round-off of the rank count, not the increments)
-. tests/lib.sh
-. tests/hist_cmp.sh
+. tests/lib/common.sh
+. tests/lib/hist_cmp.sh
 deck() { # $1: *DYNAMIC line, $2: data line, $3: print line; VEL: the tip's initial velocity (1 m/s)
   oscillator_model | sed "s/^2, 1, 1\$/2, 1, ${VEL:-1}/"
   printf '*STEP\n%s\n%s\n%s\nU\n*END STEP\n' "$1" "$2" "$3"

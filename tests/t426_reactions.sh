@@ -5,7 +5,7 @@
 #    (RF, U -> u1..u3 then rf1..rf3);
 #  - dynamic: the one-dof oscillator of t425 (a mass on a T3D2): the support's reaction at every
 #    printed time equals -N(u), the cable's SVK force from the tip's displacement (= m a), to 1e-8.
-. tests/lib.sh
+. tests/lib/common.sh
 cat > "$T/v.inp" <<'EOF'
 *NODE, NSET=ALL
 1, 0, 0, 0

@@ -6,7 +6,7 @@
 #  - with HHT alpha = -0.1 the balance is negative (the method's numerical dissipation) and
 #    bounded (|balance| < 5 % of W_ext);
 #  - a free oscillator (a mass on an elastic bar, no damping, no loads): KE + W_int = KE_0 to 1e-8.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen catenary > "$T/c.inp" || fail "gen catenary"
 sed 's/^\*DYNAMIC, ALPHA=[-0-9.e]*/*DYNAMIC, ALPHA=0/' "$T/c.inp" > "$T/c0.inp"
 "$PARASOL" run "$T/c0.inp" --quiet --out "$T/c0" || fail "catenary alpha 0"

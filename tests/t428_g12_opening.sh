@@ -12,7 +12,7 @@
 #    increments, every n increments with --auto 0;
 #  - the canopy rises: the vent seams are higher than at the start, and stay axisymmetric (the
 #    skirt seams' radii within 1 % of their mean, the issue's bound for 6 s; 0.6 % measured on 2 ranks).
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen g12 --gores 16 --across 1 --radial 6 --line-elements 4 --steps 300 > "$T/g.inp" || fail "gen g12"
 OMP_WAIT_POLICY=PASSIVE mpirun --oversubscribe -np 2 "$PARASOL" run "$T/g.inp" --quiet --out "$T/o" --threads 1 ||
   fail "the opening's first 0.3 s failed"

@@ -8,7 +8,7 @@
 #    1000 times the model's size from the mean displacement (F = 1e3 N: 500 m, spread 250 m)
 #    the run completes and matches to 1e-12; at F = 1e6 N the nodes spread past 1000 m by
 #    t = 0.045 s: exit 2 with that reason, and no printed row beyond the limit.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 2 --steps 1 --dt 1000 --print 1 > "$T/a.inp" || fail "gen airbag"
 "$PARASOL" run "$T/a.inp" --quiet --out "$T/a" 2> "$T/a.err"; rc=$?
 [ "$rc" = 2 ] || fail "dt = 1000 s: exit $rc (want 2): $(cat "$T/a.err")"

@@ -27,7 +27,7 @@ run() { # out np threads deck [args]
   return $rc
 }
 
-. tests/hist_cmp.sh   # cmp_hist A B TOL
+. tests/lib/hist_cmp.sh   # cmp_hist A B TOL
 
 # bitwise: 1, 2, 4 threads on one rank (plain process, no mpirun needed)
 for d in a m; do

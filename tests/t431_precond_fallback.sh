@@ -9,7 +9,7 @@
 #  - kill after 4 increments with a checkpoint every 2, restart from increment 2 (after the
 #    fallback): the history is the uninterrupted run's, byte for byte (the run goes back to
 #    block Jacobi at each checkpoint, as a restart from it does).
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen hencky --n 32 > "$T/h.inp" || fail "gen hencky"
 OMP_NUM_THREADS=1 "$PARASOL" run "$T/h.inp" --out "$T/d" --threads 1 2> "$T/d.err" > /dev/null || fail "default run: $(tail -1 "$T/d.err")"
 n=$(grep -c "note: at t=.* block Jacobi left GMRES at its cap of 2000 iterations: AMG for the rest of the step" "$T/d.err")

@@ -7,7 +7,7 @@
 #  - the free airbag as a *STATIC step (no inertia: nothing holds its rigid-body motion) once
 #    settled into a collapsed zero-volume state with exit 0; now exit 2 with a reason, and no
 #    history row past t = 0.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen hencky --n 4 --pressure 1e12 > "$T/h.inp" || fail "gen hencky"
 timeout 60 "$PARASOL" run "$T/h.inp" --quiet --out "$T/h" 2> "$T/h.err"; rc=$?
 [ "$rc" = 2 ] || fail "Hencky at 1e12 Pa: exit $rc (want 2; 124 = still running after 60 s): $(cat "$T/h.err")"

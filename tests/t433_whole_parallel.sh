@@ -16,7 +16,7 @@ trap 'rm -rf "$dir"' EXIT
 export OMP_WAIT_POLICY=PASSIVE OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fail=0
 err() { echo "t433_whole_parallel: $*"; fail=1; }
-. tests/hist_cmp.sh   # cmp_hist A B TOL, json_count FILE KEY
+. tests/lib/hist_cmp.sh   # cmp_hist A B TOL, json_count FILE KEY
 
 tight() { awk '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12, FORCING=FIXED" }' "$1"; }
 "$PARASOL" gen g12 --gores 16 --radial 4 --line-elements 6 --auto 0 --steps 2 --print 1 > "$dir/g.inp" ||

@@ -3,7 +3,7 @@
 # (a 1024-byte buffer cut it: history-CENTER.cs), one of 880 writes its full file names;
 # --threads 1000000000 is refused with the range; an oversubscription warning says
 # "warning:" once; `parasol run /dev/zero` stops at the first byte (it read 2 GiB first).
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 2 --steps 2 --print 1 > "$T/a.inp" || fail "gen"
 deep() { # a path under $T of exactly $1 characters, in components of at most 200
   p="$T"

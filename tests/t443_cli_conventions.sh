@@ -9,7 +9,7 @@
 #   - --version names the version, the commit (a `git describe` of this checkout, "unknown" for a
 #     copy without .git), the compiler and flags, and MPI, METIS, hwloc and hypre with the
 #     versions of the headers built against.
-. tests/lib.sh
+. tests/lib/common.sh
 for args in "--help" "-h" "run --help" "run -h" "gen --help" "gen airbag --help" "gen hencky -h" \
             "partition --help" "calibrate --help" "calibrate -h"; do
   # shellcheck disable=SC2086

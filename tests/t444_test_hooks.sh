@@ -5,7 +5,7 @@
 # change nothing (the histories byte for byte); a
 # PARASOL_TEST_HOOKS that does not parse is bad input (exit 1, the variable and the text named)
 # before any output is written.
-. tests/lib.sh
+. tests/lib/common.sh
 { oscillator_model; cat <<'EOF_STEP'
 *NODE PRINT, NSET=END, FREQUENCY=1
 U

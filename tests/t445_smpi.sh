@@ -5,7 +5,7 @@
 # deck (tests/t420_mixed.inp), both with *SOLVER, NEWTON TOL=1e-10, GMRES TOL=1e-12,
 # FORCING=FIXED, --precond bjacobi, on 1, 2 and 4 ranks:
 #   - every node history agrees with the Open MPI run on the same rank count to 1e-9 relative
-#     (tests/hist_cmp.sh), and the Newton iteration counts are equal: the simulated ranks, all
+#     (tests/lib/hist_cmp.sh), and the Newton iteration counts are equal: the simulated ranks, all
 #     contexts of one host process, keep their file-scope state apart (SMPI's privatization);
 #   - the simulated timing report: the JSON says its clock is simulated, the table's header
 #     says SIMULATED, the Table 2 rows add up to 97-100.5 % of Total on the airbag and 93-100.5 %
@@ -42,7 +42,7 @@ tight() { awk '{ print } toupper($0) ~ /^\*STEP/ { print "*SOLVER, NEWTON TOL=1e
 "$PARASOL" gen airbag --n 8 --steps 10 --alpha -0.1 --print 1 > "$dir/a0.inp" || { echo "gen airbag failed"; exit 1; }
 tight "$dir/a0.inp" > "$dir/a.inp"
 tight tests/t420_mixed.inp > "$dir/m.inp"
-. tests/hist_cmp.sh   # cmp_hist A B TOL
+. tests/lib/hist_cmp.sh   # cmp_hist A B TOL
 
 # rows_share JSON FIELD: the Table 2 rows' FIELD (cpu_avg or wall_avg) summed, over Total's
 rows_share() {

@@ -15,7 +15,7 @@
 #     call, GMRES solver one per Newton iteration (= counts.newton_iterations); the phases come as docs/OUTPUT.md says: the eight Table 2 rows in the
 #     study's order, then the nested phases each naming its Table 2 parent, Total last;
 #   - every key of schema 1 is still there (the experiments' readers use them).
-. tests/lib.sh
+. tests/lib/common.sh
 PY=python3
 command -v "$PY" >/dev/null 2>&1 || { echo "python3 missing"; exit 77; }
 "$PARASOL" gen airbag --n 8 --steps 10 > "$T/a.inp" || fail "gen"

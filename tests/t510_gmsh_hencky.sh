@@ -6,7 +6,7 @@
 # w0 = 0.65344 a (p a/(E t))^(1/3) within 1 % (measured: 0.03 %; a read from the rim
 # nodes); without the rim's *SOLID SECTION the error names gmsh's set, its line in disc.inp and
 # the hint. Where gmsh 4.8 is installed, disc.geo still makes disc.inp.
-. tests/lib.sh
+. tests/lib/common.sh
 F=tests/fixtures/gmsh
 "$PARASOL" run "$F/hencky.inp" --out "$T/o" --threads 1 > "$T/out" 2> "$T/err" || fail "run: $(cat "$T/err")"
 # counts: data lines of each *NODE / *ELEMENT block of disc.inp

@@ -7,7 +7,7 @@
 # (CPS8) at its line; every node ends on the linear field (F - I) X to 1e-9 of the largest
 # displacement, which holds only if the mid-side nodes are where M3D6/M3D8 expect them. Where
 # gmsh 4.8 is installed, square2.geo still makes both files.
-. tests/lib.sh
+. tests/lib/common.sh
 F=tests/fixtures/gmsh
 check() { # file, gmsh type, parasol type
   inp=$F/$1

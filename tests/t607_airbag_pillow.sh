@@ -10,14 +10,14 @@
 #   - Newton needs at most 8 iterations per increment on average (a collapsing bag needs ~15).
 # It can fail: with --alpha -0.1 the same bag collapses at ~21 ms (the centres come back to the
 # mid-plane and the sheets pass through each other; experiments/stability/run.sh §5).
-. "$(dirname "$0")/lib.sh"
+. "$(dirname "$0")/lib/common.sh"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
 "$PARASOL" gen airbag --n 24 --steps 300 --print 10 ${T607_KEYS:-} > "$T/bag.inp" || fail "gen airbag"
 mpirun --oversubscribe -np 2 "$PARASOL" run "$T/bag.inp" --out "$T/out" --precond bjacobi --forcing ew \
   > "$T/log" 2>&1 || { tail -5 "$T/log"; fail "run exited non-zero"; }
 h="$T/out/history-CENTER.csv"
 [ -s "$h" ] || fail "no history-CENTER.csv"
-awk -F, -v L=0.3048 -v nmin=30 -f "$(dirname "$0")/pillow.awk" "$h" > "$T/check" || fail "$(cat "$T/check")"
+awk -F, -v L=0.3048 -v nmin=30 -f "$(dirname "$0")/lib/pillow.awk" "$h" > "$T/check" || fail "$(cat "$T/check")"
 inc=$(sed -n 's/^verification: \([0-9]*\) increments, \([0-9]*\) Newton.*/\1/p' "$T/log")
 nwt=$(sed -n 's/^verification: \([0-9]*\) increments, \([0-9]*\) Newton.*/\2/p' "$T/log")
 [ -n "$inc" ] && [ -n "$nwt" ] || fail "no verification line"

@@ -3,7 +3,7 @@
 # supports) and parses (it wrote "2, -nan, 0, -nan"); options whose chain cannot be
 # represented (1e-300 m, 1e-300 N/m: the tension underflows) are refused with exit 1 and
 # write no deck; no nan or inf ever reaches the output.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen catenary --n 2 --span 1e-170 --length 1.2e-170 > "$T/tiny.inp" 2> "$T/err" || fail "tiny chain: $(cat "$T/err")"
 grep -qi 'nan\|inf' "$T/tiny.inp" && fail "tiny chain: $(grep -i 'nan\|inf' "$T/tiny.inp" | head -2)"
 z=$(sed -n 's/^2, \(.*\), 0, \(.*\)$/\2/p' "$T/tiny.inp")

@@ -21,7 +21,7 @@
 #    SVK law, pushed to 3-D by [e1 e2], to 1e-9 relative; green_lagrange_strain equals
 #    (F^T F - I)/2 pushed by [e1 e2]; the cable's stress is E Eg (l/L) t (x) t; the
 #    wrinkle_fraction is (1, 0, 0) for all (taut).
-. tests/lib.sh
+. tests/lib/common.sh
 PY=""
 for py in python3 /usr/bin/python3; do   # a pyenv python3 first in PATH may lack Debian's VTK
   "$py" -c 'import vtkmodules.vtkIOXML, vtkmodules.vtkFiltersGeneral' 2>/dev/null && { PY=$py; break; }

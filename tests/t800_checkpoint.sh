@@ -5,7 +5,7 @@
 # nearly every increment solves with kept matrices: a checkpoint forgets them, the
 # continuing run too, so both go on alike); only the last two checkpoints are kept; a
 # checkpoint from another deck or another rank count is refused with a clear message.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 8 --steps 24 --print 1 --output-frequency 4 > "$T/bag.inp" || fail "gen"
 for np in 1 2; do
   run="mpirun --oversubscribe -np $np $PARASOL run $T/bag.inp --quiet --checkpoint-every 5"

@@ -3,7 +3,7 @@
 # exits 2 naming the step and the reason, writes the last converged state, and writes no
 # history row for an unconverged state; with MAX ITER=1 on a problem Newton solves in one
 # iteration, Δt grows back after a (forced) cut-back.
-. tests/lib.sh
+. tests/lib/common.sh
 D=tests/decks/solver/vcable_maxiter4.inp
 "$PARASOL" run "$D" --quiet --out "$T/big" --timing-json "$T/big.json" || fail "cut-back run failed"
 cb=$(json_count "$T/big.json" cutbacks)

@@ -1,7 +1,7 @@
 # t802_collective_failure: on 4 ranks, one rank meets an inverted element (fault injected
 # on rank 2 at increment 3): every rank cuts back together, the run completes, counts one
 # cut-back, and agrees with the serial run that had the same injection on its only rank.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 8 --steps 6 --print 1 > "$T/bag.inp" || fail gen
 PARASOL_TEST_HOOKS=inject-inverted=0:3 "$PARASOL" run "$T/bag.inp" --quiet --out "$T/s" --timing-json "$T/s.json" || fail "serial"
 PARASOL_TEST_HOOKS=inject-inverted=2:3 timeout 120 mpirun --oversubscribe -np 4 "$PARASOL" run "$T/bag.inp" --quiet --out "$T/p" \

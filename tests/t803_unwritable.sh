@@ -1,6 +1,6 @@
 # t803_unwritable: an output directory that cannot be made or written gives a clear message
 # and exit 1 before any work; a run that asks for no output writes nothing at all.
-. tests/lib.sh
+. tests/lib/common.sh
 "$PARASOL" gen airbag --n 4 --steps 2 --print 1 > "$T/bag.inp" || fail gen
 touch "$T/file"
 for out in "$T/file/sub" /proc/parasol-no-such/out; do

@@ -8,7 +8,7 @@
  * /dev/zero; and the fingerprint: a changed E and a changed *NODE PRINT frequency are
  * "a different deck" (issue 24 item 6; all but the first two were accepted before). */
 /* NP: 1 */
-#include "run_util.h"
+#include "lib/run_util.h"
 #include "checkpoint.h"
 
 #include <stddef.h>

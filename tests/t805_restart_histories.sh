@@ -13,7 +13,7 @@
 # a fresh run does not append to an earlier run's file of it);
 # a cut last row is dropped; a NUL byte before the checkpoint's time, a line of 5000
 # characters, a row whose time is not a number, a missing history or a foreign header is refused with "FILE:LINE" or the file's name and changes nothing.
-. tests/lib.sh
+. tests/lib/common.sh
 P=$PARASOL
 "$P" gen airbag --n 4 --steps 30 --print 1 > "$T/a1.inp" || fail gen
 # a second history: MIDPOINTS every 2 increments, after CENTER's request

@@ -4,7 +4,7 @@
 # increments only (its rows a multiple of the node count, each with 5 fields, the last byte a
 # newline), no .tmp left. A run killed before its first row (FREQUENCY=5, killed after
 # increment 2) leaves the header line and nothing else. Needs root for the mount (else skip).
-. tests/lib.sh
+. tests/lib/common.sh
 D=$T/disk
 mkdir -p "$D"
 mount -t tmpfs -o size=256k tmpfs "$D" 2> /dev/null || { echo "cannot mount a tmpfs here (needs root)"; exit 77; }

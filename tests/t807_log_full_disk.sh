@@ -12,7 +12,7 @@
 #     uninterrupted run's byte for byte, energy.csv its times and kinetic energies (the works
 #     count from the restart, docs/OUTPUT.md).
 # Needs root for the mount (else skip).
-. tests/lib.sh
+. tests/lib/common.sh
 D=$T/disk
 mkdir -p "$D"
 mount -t tmpfs -o size=64k tmpfs "$D" 2> /dev/null || { echo "cannot mount a tmpfs here (needs root)"; exit 77; }

@@ -37,5 +37,5 @@ inc=$(sed -n 's/^verification: \([0-9]*\) increments.*/\1/p' "$dir/log")
 h="$dir/out/history-CENTER.csv"
 [ -s "$h" ] || { err "no history-CENTER.csv"; exit 1; }
 awk -F, -v L=0.3048 -v tend="$(awk -v s="$STEPS" 'BEGIN { print s * 1e-4 }')" \
-  -f "$(dirname "$0")/pillow.awk" "$h" > "$dir/check" || err "$(cat "$dir/check")"
+  -f "$(dirname "$0")/lib/pillow.awk" "$h" > "$dir/check" || err "$(cat "$dir/check")"
 exit $fail

@@ -17,7 +17,7 @@
 # static) also runs in ccx and its centre deflection must match parasol's within 1 %; so must
 # every printed displacement of two small static decks, within 1 % of the deck's largest: a
 # membrane patch pulled in its plane and a hanging chain under its weight (measured: ~1e-7).
-. "$(dirname "$0")/lib.sh"
+. "$(dirname "$0")/lib/common.sh"
 command -v python3 >/dev/null 2>&1 || { echo "skip: python3 not found"; exit 77; }
 PEERS="python3 $(cd "$(dirname "$0")/.." && pwd)/experiments/peers/peers.py"
 # block KW FILE: data lines after the first card that starts with KW, up to the next card

@@ -15,7 +15,7 @@
 #  - experiments/table2/table2.png has one, naming results/table2.json and results/table2.csv;
 #  - where jq is installed: experiments/table2/run.sh run on the committed JSON alone
 #    (JSON=..., no plot) writes the committed table2.csv byte for byte.
-. tests/lib.sh
+. tests/lib/common.sh
 n=0
 git=0; git rev-parse --is-inside-work-tree >/dev/null 2>&1 && git=1
 find experiments -name '*.png.sha256' | sort > "$T/sidecars"

@@ -4,7 +4,7 @@
 # And the checker sees what it is for: on a copy of the tree with a kernel that includes
 # ebe.h, lbsr.c including ebe.h back (ebe.c includes lbsr.h), a file in no layer and an
 # include of a missing header, it fails and names each FILE:LINE.
-. tests/lib.sh
+. tests/lib/common.sh
 sh tools/layers.sh > "$T/ok.log" 2>&1 || fail "the tree breaks its layers: $(cat "$T/ok.log")"
 [ -s "$T/ok.log" ] && fail "tools/layers.sh passed but printed: $(cat "$T/ok.log")"
 mkdir "$T/tree"

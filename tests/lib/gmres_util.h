@@ -1,7 +1,7 @@
-/* gmres_test.h: small serial operators shared by the GMRES tests (t300-t309): a dense
+/* gmres_util.h: small serial operators shared by the GMRES tests (t300-t309): a dense
  * row-major matrix, a tridiagonal matrix, Jacobi, and a serial dots callback. */
-#ifndef PARASOL_GMRES_TEST_H
-#define PARASOL_GMRES_TEST_H
+#ifndef PARASOL_GMRES_UTIL_H
+#define PARASOL_GMRES_UTIL_H
 
 #include <math.h>
 #include <stdio.h>

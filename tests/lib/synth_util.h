@@ -1,4 +1,4 @@
-/* t100_synth.h: synthetic parachute-like models for the balance tests (t1xx), built by hand
+/* synth_util.h: synthetic parachute-like models for the balance tests (t1xx), built by hand
  * so they need no deck reader. Deck order as the study's G12: membranes, then cables (line by
  * line), then point masses.
  *
@@ -10,8 +10,8 @@
  *   and on the last node of lines 0, 1, … . wrinkle: the canopy material has *NO COMPRESSION.
  * synth_g12(m): the study's G12 counts: 64 gores, 2182 M3D9, 3037 T3D2, 9 MASS, wrinkling.
  */
-#ifndef T100_SYNTH_H
-#define T100_SYNTH_H
+#ifndef PARASOL_SYNTH_UTIL_H
+#define PARASOL_SYNTH_UTIL_H
 
 #include <math.h>
 #include <stdio.h>

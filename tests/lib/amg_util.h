@@ -1,9 +1,9 @@
-/* amg_test.h: a flat membrane patch (M3D4) with a few T3D2 cables hanging from one edge,
+/* amg_util.h: a flat membrane patch (M3D4) with a few T3D2 cables hanging from one edge,
  * read from a generated deck, partitioned, decomposed and given element matrices at a
  * stretched state; plus the element-by-element K_eff product of operator.c's op_apply, Jacobi
  * and the dots callback, for the AMG tests (t360-t369) and experiments/solver/bench.c. */
-#ifndef PARASOL_AMG_TEST_H
-#define PARASOL_AMG_TEST_H
+#ifndef PARASOL_AMG_UTIL_H
+#define PARASOL_AMG_UTIL_H
 
 #include <math.h>
 #include <mpi.h>

@@ -1,7 +1,7 @@
-/* kernel_test.h: helpers shared by the kernel tests (t001-t010): EXPECT, a fixed-seed xorshift
+/* kernel_util.h: helpers shared by the kernel tests (t001-t010): EXPECT, a fixed-seed xorshift
  * rnd(), norms, rotations, and random membrane element set-up (make_element, deform). */
-#ifndef PARASOL_KERNEL_TEST_H
-#define PARASOL_KERNEL_TEST_H
+#ifndef PARASOL_KERNEL_UTIL_H
+#define PARASOL_KERNEL_UTIL_H
 
 #include <math.h>
 #include <stdio.h>

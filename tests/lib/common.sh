@@ -1,4 +1,4 @@
-# lib.sh: helpers for the shell tests (sourced). PARASOL is the binary under test.
+# common.sh: helpers for the shell tests (sourced). PARASOL is the binary under test.
 set -u
 PARASOL=${PARASOL:-$PWD/build/parasol}
 T=$(mktemp -d /tmp/parasol-sh.XXXXXX)
