@@ -626,12 +626,11 @@ static void increment_next_size(const run_ctx *rc, step_run *sr)
      * cut it on every change, down to dt_min). easy holds the count of that last cut here (0:
      * none; checkpointed, so that a restart takes the same increments). */
     const int nw = rc->newton_its_inc;
-    int tg = sr->newton_target, hold = 0;
-    if (nw > tg) {
-      if (sr->easy > 0 && nw >= sr->easy && nw <= sr->easy + 1) { tg = 0; hold = 1; } else sr->easy = nw;
-    } else sr->easy = 0;
-    real f = hht_dt_factor(sr->est, nw, rc->so.max_iter, tg, sr->cut > 0);
-    if (hold) f = fmin(f, 1.0);
+    int hold = 0;   /* held: no Newton bound and, as after a cut, no growth */
+    if (nw <= sr->newton_target) sr->easy = 0;
+    else if (sr->easy > 0 && nw >= sr->easy && nw <= sr->easy + 1) hold = 1;
+    else sr->easy = nw;
+    const real f = hht_dt_factor(sr->est, nw, rc->so.max_iter, hold ? 0 : sr->newton_target, sr->cut > 0 || hold);
     real next = h * f;
     if (h < sr->h_plan && sr->cut == 0 && sr->rejected == 0) next = fmax(next, sr->h_plan * fmin(f, 1.0));   /* clipped to land on an output time */
     sr->dt = fmin(sr->dt_hi, fmax(sr->dt_lo, next));
