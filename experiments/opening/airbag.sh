@@ -15,26 +15,14 @@
 # Wall times mean something only on an idle machine with NP <= cores.
 set -u
 cd "$(dirname "$0")"
-P=${PARASOL:-../../build/parasol}
-NP=${NP:-2}
 RUNS=${RUNS:-fixed-1e-4 fixed-2e-4 auto-0.05 auto-0.02 auto-0.01 auto-0.005}
-commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-host="$(nproc) cores; $(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
-W=$(mktemp -d /tmp/airbag.XXXXXX); [ -n "${KEEP:-}" ] && echo "run directories: $W" >&2 || trap 'rm -rf "$W"' EXIT
-now=$(date -u +%Y-%m-%dT%H:%MZ)
+. ./common.sh
+scratch airbag
 mkdir -p results
-run() { # name deck -> $W/name (outputs), $W/name.json, $W/name.wall, $W/name.rc
-  t0=$(date +%s.%N)
-  mpirun --oversubscribe -np "$NP" "$P" run "$2" --out "$W/$1" --timing-json "$W/$1.json" --quiet > "$W/$1.log" 2>&1
-  echo $? > "$W/$1.rc"
-  echo "$(date +%s.%N) - $t0" | bc > "$W/$1.wall"
-}
-count() { tr -d '\n ' < "$1" | sed -n "s/.*\"counts\":{[^}]*\"$2\":\([0-9]*\).*/\1/p"; }
 if [ -z "${REF_KEEP:-}" ] || [ ! -s results/airbag-ref.csv ]; then
   "$P" gen airbag --steps 2000 --dt 2.5e-5 --print 4 |
     sed 's/^\*STEP/*SOLVER, NEWTON TOL=1e-9, FORCING=FIXED, GMRES TOL=1e-10\n*STEP/' > "$W/ref.inp" || exit 1
-  run ref "$W/ref.inp"
+  run ref "$W/ref.inp" --quiet
   [ "$(cat "$W/ref.rc")" = 0 ] || { echo "$0: the reference run failed ($W/ref.log)" >&2; exit 1; }
   cp "$W/ref/history-CENTER.csv" results/airbag-ref.csv
   echo "$now $commit airbag reference: gen airbag --steps 2000 --dt 2.5e-5 --print 4 + *SOLVER, NEWTON TOL=1e-9, FORCING=FIXED, GMRES TOL=1e-10; mpirun -np $NP; wall $(cat "$W/ref.wall") s on $host" >> results/run-info.txt
@@ -56,7 +44,7 @@ for r in $RUNS; do
   esac
   # shellcheck disable=SC2086
   "$P" gen airbag $args > "$W/$r.inp" || exit 1
-  run "$r" "$W/$r.inp"
+  run "$r" "$W/$r.inp" --quiet
   j="$W/$r.json"
   inc=$(count "$j" steps); nw=$(count "$j" newton_iterations); gm=$(count "$j" gmres_iterations)
   rj=$(count "$j" rejected_increments); cb=$(count "$j" cutbacks)

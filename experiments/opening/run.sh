@@ -11,25 +11,15 @@
 # results/run-info.txt. Wall times are only meaningful on an idle machine with NP <= cores.
 set -u
 cd "$(dirname "$0")"
-P=${PARASOL:-../../build/parasol}
 NP=${NP:-2}; TOLS=${TOLS:-0.05 0.025}; G12_ARGS=${G12_ARGS:-}; RUN_ARGS=${RUN_ARGS:-}; CSV=${CSV:-results/g12.csv}; SAVE=${SAVE:-}
-commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-host="$(nproc) cores; $(sed -n 's/^model name[^:]*: //p' /proc/cpuinfo | head -1)"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE
-W=$(mktemp -d /tmp/opening.XXXXXX); [ -n "${KEEP:-}" ] && echo "run directories: $W" >&2 || trap 'rm -rf "$W"' EXIT
-now=$(date -u +%Y-%m-%dT%H:%MZ)
+. ./common.sh
+scratch opening
 mkdir -p results
-run() { # name deck -> wall seconds in $W/name.wall, outputs in $W/name
-  t0=$(date +%s.%N)
-  mpirun --oversubscribe -np "$NP" "$P" run "$2" --out "$W/$1" --timing-json "$W/$1.json" $RUN_ARGS > "$W/$1.log" 2>&1
-  echo $? > "$W/$1.rc"
-  echo "$(date +%s.%N) - $t0" | bc > "$W/$1.wall"
-}
-count() { tr -d '\n ' < "$1" | sed -n "s/.*\"counts\":{[^}]*\"$2\":\([0-9]*\).*/\1/p"; }
 echo "command,machine,date,commit,error_tol,rc,wall_s,t_end,increments,newton,newton_per_inc,newton_accepted_per_inc,gmres,cutbacks,rejected,ke_end_over_peak,skirt_radius_mean,skirt_radius_spread,apex_height,rf_z,load_z,balance_over_wext" > "$CSV"
 for tol in $TOLS; do
   "$P" gen g12 $G12_ARGS --error-tol "$tol" > "$W/g12-$tol.inp" || exit 1
-  run "g12-$tol" "$W/g12-$tol.inp"
+  # shellcheck disable=SC2086
+  run "g12-$tol" "$W/g12-$tol.inp" $RUN_ARGS
   o="$W/g12-$tol"; j="$W/g12-$tol.json"
   inc=$(count "$j" steps); nw=$(count "$j" newton_iterations); gm=$(count "$j" gmres_iterations)
   cb=$(count "$j" cutbacks); rj=$(count "$j" rejected_increments)
