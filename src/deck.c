@@ -77,45 +77,6 @@ enum {
 /* where a keyword may appear */
 enum { W_MODEL = 1, W_STEP = 2, W_ANY = 3 };
 
-#define KW_MAX_PARAMS 12  /* *SOLVER has the most (10) */
-typedef struct {
-  const char *name;
-  int where;
-  const char *params[KW_MAX_PARAMS]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
-} keyword_def;
-
-static const keyword_def deck_keywords[] = {
-  [K_HEADING]   = {"HEADING", W_MODEL, {0}},
-  [K_NODE]      = {"NODE", W_MODEL, {"NSET"}},
-  [K_ELEMENT]   = {"ELEMENT", W_MODEL, {"TYPE", "ELSET"}},
-  [K_NSET]      = {"NSET", W_MODEL, {"NSET", "GENERATE!"}},
-  [K_ELSET]     = {"ELSET", W_MODEL, {"ELSET", "GENERATE!"}},
-  [K_MATERIAL]  = {"MATERIAL", W_MODEL, {"NAME"}},
-  [K_ELASTIC]   = {"ELASTIC", W_MODEL, {"TYPE"}},
-  [K_DENSITY]   = {"DENSITY", W_MODEL, {0}},
-  [K_DAMPING]   = {"DAMPING", W_MODEL, {"ALPHA", "BETA"}},
-  [K_NOCOMP]    = {"NO COMPRESSION", W_MODEL, {0}},
-  [K_MEMSEC]    = {"MEMBRANE SECTION", W_MODEL, {"ELSET", "MATERIAL"}},
-  [K_SOLSEC]    = {"SOLID SECTION", W_MODEL, {"ELSET", "MATERIAL"}},
-  [K_MASS]      = {"MASS", W_MODEL, {"ELSET"}},
-  [K_BOUNDARY]  = {"BOUNDARY", W_ANY, {0}},
-  [K_IC]        = {"INITIAL CONDITIONS", W_MODEL, {"TYPE"}},
-  [K_AMPLITUDE] = {"AMPLITUDE", W_ANY, {"NAME"}},
-  [K_STEP]      = {"STEP", W_MODEL, {"NLGEOM", "NAME", "INC"}},
-  [K_ENDSTEP]   = {"END STEP", W_STEP, {0}},
-  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, {"ALPHA", "DIRECT!", "ERROR TOL", "NEWTON TARGET"}},
-  [K_STATIC]    = {"STATIC", W_STEP, {"DIRECT!"}},
-  [K_DLOAD]     = {"DLOAD", W_STEP, {"AMPLITUDE"}},
-  [K_CLOAD]     = {"CLOAD", W_STEP, {"AMPLITUDE"}},
-  [K_SOLVER]    = {"SOLVER", W_ANY, {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES",
-                                     "PRECONDITIONER", "FORCING", "PREDICTOR", "PRODUCT",
-                                     "GLOBALIZATION", "TANGENT", "MASS"}},
-  [K_OUTPUT]    = {"OUTPUT", W_ANY, {"FREQUENCY", "TIME INTERVAL"}},
-  [K_NODEPRINT] = {"NODE PRINT", W_ANY, {"NSET", "FREQUENCY", "TIME INTERVAL"}},
-  [K_INCLUDE]   = {"INCLUDE", W_ANY, {"INPUT"}},
-  [K_NODEFILE]  = {"NODE FILE", W_ANY, {"FREQUENCY", "OUTPUT"}},
-  [K_ELFILE]    = {"EL FILE", W_ANY, {"FREQUENCY", "OUTPUT"}},
-};
 #define NKEYWORDS K_SKIP
 
 #define MAX_PARAMS 16
@@ -182,7 +143,7 @@ typedef struct { const char *buf; char *owned; size_t len, pos; int line, file; 
 /* Global lines after gline0 are lines line0 + 1, line0 + 2, ... of file `file`. */
 typedef struct { int gline0, line0, file; } deck_seg;
 
-typedef struct {
+typedef struct deck {
   const char *path;         /* the deck (files[0]) */
   model *m;
   int line;                 /* current line, counted across all files (deck_loc maps it back) */
@@ -225,6 +186,89 @@ typedef struct {
   section_names *secnames;
   stress_ic *ics; int nic;
 } deck;
+
+/* ---- the keyword table: one row per keyword ----
+ * A keyword line runs check_params against the row's parameters, then kw_begin: the row's
+ * begin. Each data line is judged by the row's data-line shape, then split at commas and
+ * given to the row's data handler; when the next keyword line (or the end of the deck) ends
+ * the block, block_end checks the count of data lines against the shape and runs the row's
+ * end. NULL: nothing to do at that point. */
+enum {
+  DATA_ANY = 0,  /* any number of data lines, none too */
+  DATA_SOME,     /* at least one: "*KW has no data lines" */
+  DATA_ONE,      /* exactly one: "*KW needs exactly one data line (FORM), found 0" */
+  DATA_NONE,     /* none: "*KW takes no data lines" */
+  DATA_TEXT      /* any number, each taken whole (commas and all) as field[0] */
+};
+enum {
+  KW_MATERIAL_OPTION = 1,  /* follows a *MATERIAL or another option of it; other keywords end the material */
+  KW_END_AFTER_ERRORS = 2, /* its end runs after errors in its block too (to release the block's state) */
+  KW_IN_BLOCK = 4          /* does not end the current block (*INCLUDE: the file may hold its data lines) */
+};
+#define KW_MAX_PARAMS 12  /* *SOLVER has the most (12) */
+typedef struct {
+  const char *name;
+  int where;                         /* W_MODEL, W_STEP, W_ANY */
+  int data;                          /* DATA_*: the data-line shape */
+  const char *form;                  /* DATA_ONE: the data line's form, for the message */
+  int flags;                         /* KW_* */
+  int (*begin)(deck *d), (*line)(deck *d), (*end)(deck *d);
+  const char *params[KW_MAX_PARAMS]; /* accepted parameter names; a trailing '!' marks a flag (no value) */
+} keyword_def;
+
+static int begin_node(deck *d), begin_element(deck *d), begin_set(deck *d), begin_material(deck *d),
+  begin_material_option(deck *d), begin_elastic(deck *d), begin_damping(deck *d), begin_nocomp(deck *d),
+  begin_section(deck *d), begin_ic(deck *d), begin_amplitude(deck *d), begin_step(deck *d),
+  begin_endstep(deck *d), begin_procedure(deck *d), begin_load(deck *d), begin_solver(deck *d),
+  begin_output(deck *d), begin_filefreq(deck *d), begin_nodeprint(deck *d), begin_include(deck *d);
+static int data_heading(deck *d), data_node(deck *d), data_element(deck *d), data_set(deck *d),
+  data_elastic(deck *d), data_density(deck *d), data_section(deck *d), data_boundary(deck *d),
+  data_ic(deck *d), data_amplitude(deck *d), data_procedure(deck *d), data_dload(deck *d),
+  data_cload(deck *d), data_nodeprint(deck *d), data_filevars(deck *d);
+static int end_node(deck *d), end_element(deck *d), end_set(deck *d), end_amplitude(deck *d);
+
+#define MATOPT KW_MATERIAL_OPTION
+static const keyword_def deck_keywords[] = {
+  /* name, where, data-line shape, its form (DATA_ONE), flags, begin, data line, end, parameters */
+  [K_HEADING]   = {"HEADING", W_MODEL, DATA_TEXT, NULL, 0, NULL, data_heading, NULL, {0}},
+  [K_NODE]      = {"NODE", W_MODEL, DATA_ANY, NULL, 0, begin_node, data_node, end_node, {"NSET"}},
+  [K_ELEMENT]   = {"ELEMENT", W_MODEL, DATA_ANY, NULL, 0, begin_element, data_element, end_element, {"TYPE", "ELSET"}},
+  [K_NSET]      = {"NSET", W_MODEL, DATA_ANY, NULL, KW_END_AFTER_ERRORS, begin_set, data_set, end_set,
+                   {"NSET", "GENERATE!"}},
+  [K_ELSET]     = {"ELSET", W_MODEL, DATA_ANY, NULL, KW_END_AFTER_ERRORS, begin_set, data_set, end_set,
+                   {"ELSET", "GENERATE!"}},
+  [K_MATERIAL]  = {"MATERIAL", W_MODEL, DATA_NONE, NULL, 0, begin_material, NULL, NULL, {"NAME"}},
+  [K_ELASTIC]   = {"ELASTIC", W_MODEL, DATA_ONE, "E, nu", MATOPT, begin_elastic, data_elastic, NULL, {"TYPE"}},
+  [K_DENSITY]   = {"DENSITY", W_MODEL, DATA_ONE, "density", MATOPT, begin_material_option, data_density, NULL, {0}},
+  [K_DAMPING]   = {"DAMPING", W_MODEL, DATA_NONE, NULL, MATOPT, begin_damping, NULL, NULL, {"ALPHA", "BETA"}},
+  [K_NOCOMP]    = {"NO COMPRESSION", W_MODEL, DATA_NONE, NULL, MATOPT, begin_nocomp, NULL, NULL, {0}},
+  [K_MEMSEC]    = {"MEMBRANE SECTION", W_MODEL, DATA_ONE, "thickness", 0, begin_section, data_section, NULL,
+                   {"ELSET", "MATERIAL"}},
+  [K_SOLSEC]    = {"SOLID SECTION", W_MODEL, DATA_ONE, "area", 0, begin_section, data_section, NULL,
+                   {"ELSET", "MATERIAL"}},
+  [K_MASS]      = {"MASS", W_MODEL, DATA_ONE, "mass", 0, begin_section, data_section, NULL, {"ELSET"}},
+  [K_BOUNDARY]  = {"BOUNDARY", W_ANY, DATA_SOME, NULL, 0, NULL, data_boundary, NULL, {0}},
+  [K_IC]        = {"INITIAL CONDITIONS", W_MODEL, DATA_SOME, NULL, 0, begin_ic, data_ic, NULL, {"TYPE"}},
+  [K_AMPLITUDE] = {"AMPLITUDE", W_ANY, DATA_ANY, NULL, 0, begin_amplitude, data_amplitude, end_amplitude, {"NAME"}},
+  [K_STEP]      = {"STEP", W_MODEL, DATA_NONE, NULL, 0, begin_step, NULL, NULL, {"NLGEOM", "NAME", "INC"}},
+  [K_ENDSTEP]   = {"END STEP", W_STEP, DATA_NONE, NULL, 0, begin_endstep, NULL, NULL, {0}},
+  [K_DYNAMIC]   = {"DYNAMIC", W_STEP, DATA_ONE, "time increment, step time", 0, begin_procedure, data_procedure, NULL,
+                   {"ALPHA", "DIRECT!", "ERROR TOL", "NEWTON TARGET"}},
+  [K_STATIC]    = {"STATIC", W_STEP, DATA_ONE, "initial increment, step time", 0, begin_procedure, data_procedure, NULL,
+                   {"DIRECT!"}},
+  [K_DLOAD]     = {"DLOAD", W_STEP, DATA_SOME, NULL, 0, begin_load, data_dload, NULL, {"AMPLITUDE"}},
+  [K_CLOAD]     = {"CLOAD", W_STEP, DATA_SOME, NULL, 0, begin_load, data_cload, NULL, {"AMPLITUDE"}},
+  [K_SOLVER]    = {"SOLVER", W_ANY, DATA_NONE, NULL, 0, begin_solver, NULL, NULL,
+                   {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES", "PRECONDITIONER", "FORCING",
+                    "PREDICTOR", "PRODUCT", "GLOBALIZATION", "TANGENT", "MASS"}},
+  [K_OUTPUT]    = {"OUTPUT", W_ANY, DATA_NONE, NULL, 0, begin_output, NULL, NULL, {"FREQUENCY", "TIME INTERVAL"}},
+  [K_NODEPRINT] = {"NODE PRINT", W_ANY, DATA_ONE, "U, RF or both", 0, begin_nodeprint, data_nodeprint, NULL,
+                   {"NSET", "FREQUENCY", "TIME INTERVAL"}},
+  [K_INCLUDE]   = {"INCLUDE", W_ANY, DATA_ANY, NULL, KW_IN_BLOCK, begin_include, NULL, NULL, {"INPUT"}},
+  [K_NODEFILE]  = {"NODE FILE", W_ANY, DATA_ANY, NULL, 0, begin_filefreq, data_filevars, NULL, {"FREQUENCY", "OUTPUT"}},
+  [K_ELFILE]    = {"EL FILE", W_ANY, DATA_ANY, NULL, 0, begin_filefreq, data_filevars, NULL, {"FREQUENCY", "OUTPUT"}},
+};
+#undef MATOPT
 
 /* The file and its line of global line g (g >= 1). */
 static void deck_loc(const deck *d, int g, int *file, int *line)
@@ -994,8 +1038,10 @@ static int data_filevars(deck *d)
   return 0;
 }
 
-static int data_heading(deck *d, const char *raw)
+/* The heading's lines, commas and all (DATA_TEXT: the whole line is d->field[0]). */
+static int data_heading(deck *d)
 {
+  const char *raw = d->field[0];
   char *h = d->m->heading;
   size_t n = strlen(h);
   if (n && n + 1 < sizeof d->m->heading) h[n++] = ' ';
@@ -1003,72 +1049,66 @@ static int data_heading(deck *d, const char *raw)
   return 0;
 }
 
+/* The data line's fields (d->field) to its keyword's handler. */
 static int data_line(deck *d)
 {
-  switch (d->kw) {
-  case K_NODE: return data_node(d);
-  case K_ELEMENT: return data_element(d);
-  case K_NSET: case K_ELSET: return data_set(d);
-  case K_ELASTIC: return data_elastic(d);
-  case K_DENSITY: return data_density(d);
-  case K_MEMSEC: case K_SOLSEC: case K_MASS: return data_section(d);
-  case K_BOUNDARY: return data_boundary(d);
-  case K_CLOAD: return data_cload(d);
-  case K_DLOAD: return data_dload(d);
-  case K_IC: return data_ic(d);
-  case K_AMPLITUDE: return data_amplitude(d);
-  case K_DYNAMIC: case K_STATIC: return data_procedure(d);
-  case K_NODEPRINT: return data_nodeprint(d);
-  case K_NODEFILE: case K_ELFILE: return data_filevars(d);
-  default: return 0;
-  }
+  const keyword_def *k = &deck_keywords[d->kw];
+  return k->line ? k->line(d) : 0;
 }
 
 /* ---- the end of a keyword block: counts and pending state ---- */
-static int block_end(deck *d)
+/* An error (or a quiet failure) in the current block's lines: the block is then not judged
+ * as a whole (it would be "empty", "no data"). */
+static int block_failed(const deck *d) { return d->nerr + d->nquiet > d->block_nerr; }
+
+static int end_element(deck *d)
+{
+  const model *m = d->m;
+  if (d->npend)
+    return derr(d, d->pend_line, "element %lld of TYPE=%s needs %d nodes, got %d: the line ends with ',' but no continuation line follows",
+                (long long)d->pend[0], kernel_name(d->etype), kernel_nnode(d->etype), d->npend - 1);
+  if (d->elset >= 0 && m->elsets[d->elset].n == 0)
+    return derr(d, d->kw_line, "element set '%s' is empty: this *ELEMENT block has no data lines", m->elsets[d->elset].name);
+  return 0;
+}
+
+static int end_node(deck *d)
+{
+  const model *m = d->m;
+  if (d->nset >= 0 && m->nsets[d->nset].n == 0)
+    return derr(d, d->kw_line, "node set '%s' is empty: this *NODE block has no data lines", m->nsets[d->nset].name);
+  return 0;
+}
+
+/* Runs after errors in the block too (KW_END_AFTER_ERRORS): it clears begin_set's marks. */
+static int end_set(deck *d)
 {
   model *m = d->m;
-  int kl = d->kw_line;
-  /* a block whose lines failed is not judged as a whole (it would be "empty", "no data") */
-  const int failed = d->nerr + d->nquiet > d->block_nerr;
-  if (failed && d->kw != K_NSET && d->kw != K_ELSET) return 0;
-  switch (d->kw) {
-  case K_ELEMENT:
-    if (d->npend)
-      return derr(d, d->pend_line, "element %lld of TYPE=%s needs %d nodes, got %d: the line ends with ',' but no continuation line follows",
-                  (long long)d->pend[0], kernel_name(d->etype), kernel_nnode(d->etype), d->npend - 1);
-    if (d->elset >= 0 && m->elsets[d->elset].n == 0)
-      return derr(d, kl, "element set '%s' is empty: this *ELEMENT block has no data lines", m->elsets[d->elset].name);
-    break;
-  case K_NODE:
-    if (d->nset >= 0 && m->nsets[d->nset].n == 0)
-      return derr(d, kl, "node set '%s' is empty: this *NODE block has no data lines", m->nsets[d->nset].name);
-    break;
-  case K_NSET: case K_ELSET: {
-    set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
-    for (gidx i = 0; i < s->n; i++) d->mark[s->idx[i]] = 0;
-    if (s->n == 0 && !failed) return derr(d, kl, "%s set '%s' is empty; give at least one member", d->set_is_elem ? "element" : "node", s->name);
-    break;
-  }
-  case K_ELASTIC: case K_DENSITY: case K_MEMSEC: case K_SOLSEC: case K_MASS:
-  case K_DYNAMIC: case K_STATIC: case K_NODEPRINT:
-    if (d->ndata != 1) {
-      static const char *form[] = {[K_ELASTIC] = "E, nu", [K_DENSITY] = "density", [K_MEMSEC] = "thickness",
-        [K_SOLSEC] = "area", [K_MASS] = "mass", [K_DYNAMIC] = "time increment, step time",
-        [K_STATIC] = "initial increment, step time", [K_NODEPRINT] = "U, RF or both"};
-      return derr(d, kl, "*%s needs exactly one data line (%s), found %d", kwname(d->kw), form[d->kw], d->ndata);
-    }
-    break;
-  case K_BOUNDARY: case K_CLOAD: case K_DLOAD: case K_IC:
-    if (d->ndata == 0) return derr(d, kl, "*%s has no data lines", kwname(d->kw));
-    break;
-  case K_AMPLITUDE:
-    if (d->amp_have_t) return derr(d, kl, "amplitude '%s' ends with a time that has no value; give t, a pairs", m->amps[d->amp].name);
-    if (m->amps[d->amp].n == 0) return derr(d, kl, "amplitude '%s' has no points; give t, a pairs", m->amps[d->amp].name);
-    break;
-  default: break;
-  }
+  set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
+  for (gidx i = 0; i < s->n; i++) d->mark[s->idx[i]] = 0;
+  if (s->n == 0 && !block_failed(d))
+    return derr(d, d->kw_line, "%s set '%s' is empty; give at least one member", d->set_is_elem ? "element" : "node", s->name);
   return 0;
+}
+
+static int end_amplitude(deck *d)
+{
+  const model *m = d->m;
+  if (d->amp_have_t) return derr(d, d->kw_line, "amplitude '%s' ends with a time that has no value; give t, a pairs", m->amps[d->amp].name);
+  if (m->amps[d->amp].n == 0) return derr(d, d->kw_line, "amplitude '%s' has no points; give t, a pairs", m->amps[d->amp].name);
+  return 0;
+}
+
+/* The block's data-line count against its keyword's shape, then the keyword's end. */
+static int block_end(deck *d)
+{
+  const keyword_def *k = &deck_keywords[d->kw];
+  const int failed = block_failed(d);
+  if (failed && !(k->flags & KW_END_AFTER_ERRORS)) return 0;
+  if (!failed && k->data == DATA_ONE && d->ndata != 1)
+    return derr(d, d->kw_line, "*%s needs exactly one data line (%s), found %d", k->name, k->form, d->ndata);
+  if (!failed && k->data == DATA_SOME && d->ndata == 0) return derr(d, d->kw_line, "*%s has no data lines", k->name);
+  return k->end ? k->end(d) : 0;
 }
 
 /* ---- the end of the model data: sections, prestress, global checks ---- */
@@ -1332,208 +1372,308 @@ static int kw_solver(deck *d, solver_opts *o)
   return 0;
 }
 
-static int kw_begin(deck *d)
+/* ---- keyword lines: one begin function per keyword (deck_keywords[].begin), run when the
+ * keyword line's parameters have passed check_params ---- */
+static int begin_node(deck *d)
+{
+  const char *v;
+  int created;
+  d->nset = -1;
+  if ((v = param_get(d, "NSET"))) { CALL(check_name(d, v, "node set name")); d->nset = set_find_or_create(d, 0, v, &created); }
+  return 0;
+}
+
+/* TYPE= is parasol's name, a mesher's alias (one warning per name and deck) or an error that
+ * says what to write instead. */
+static int element_type_of(deck *d, const char *v)
+{
+  if ((d->etype = kernel_type_from_name(v)) < 0) {
+    for (int k = 0; k < NALIASES; k++)
+      if (strcasecmp(v, deck_aliases[k].name) == 0) {
+        d->etype = deck_aliases[k].type;
+        if (!d->warned[k]++)
+          dwarn(d, "TYPE=%s (%s) is read as %s, a membrane: no bending or drilling stiffness%s (docs/INPUT.md \"From gmsh\")",
+                deck_aliases[k].name, deck_aliases[k].what, kernel_name(d->etype),
+                deck_aliases[k].reduced ? ", and full integration, not the reduced one" : "");
+        break;
+      }
+  }
+  for (int k = 0; d->etype < 0 && k < NNOELEMENT; k++)
+    if (strcasecmp(v, deck_no_element[k].name) == 0)
+      return ERR("element TYPE=%s: %s", deck_no_element[k].name, deck_no_element[k].hint);
+  if (d->etype < 0)
+    return ERR("element TYPE=%.40s is unknown; use M3D3, M3D4, M3D6, M3D8, M3D9, T3D2 or MASS (or a "
+               "mesher's CPS3, S3, S3R, STRI3, CPS4, CPS4R, S4, S4R, M3D4R, CPS6, STRI65, S6, CPS8, "
+               "CPS8R, S8R, M3D8R, S9R5, read as membranes)", v);
+  return 0;
+}
+
+static int begin_element(deck *d)
+{
+  const char *v = NULL;
+  int created;
+  CALL(param_need(d, "TYPE", &v));
+  CALL(element_type_of(d, v));
+  d->elset = -1; d->npend = 0;
+  if ((v = param_get(d, "ELSET"))) { CALL(check_name(d, v, "element set name")); d->elset = set_find_or_create(d, 1, v, &created); }
+  return 0;
+}
+
+/* *NSET / *ELSET: the members the set has already are marked, so that none is added twice
+ * (end_set clears the marks). */
+static int begin_set(deck *d)
 {
   model *m = d->m;
   const char *v = NULL;
   int created;
-  if (d->kw != K_ELASTIC && d->kw != K_DENSITY && d->kw != K_DAMPING && d->kw != K_NOCOMP) d->mat = -1;
-  switch (d->kw) {
-  case K_NODE:
-    d->nset = -1;
-    if ((v = param_get(d, "NSET"))) { CALL(check_name(d, v, "node set name")); d->nset = set_find_or_create(d, 0, v, &created); }
-    break;
-  case K_ELEMENT:
-    CALL(param_need(d, "TYPE", &v));
-    if ((d->etype = kernel_type_from_name(v)) < 0) {
-      for (int k = 0; k < NALIASES; k++)
-        if (strcasecmp(v, deck_aliases[k].name) == 0) {
-          d->etype = deck_aliases[k].type;
-          if (!d->warned[k]++)
-            dwarn(d, "TYPE=%s (%s) is read as %s, a membrane: no bending or drilling stiffness%s (docs/INPUT.md \"From gmsh\")",
-                  deck_aliases[k].name, deck_aliases[k].what, kernel_name(d->etype),
-                  deck_aliases[k].reduced ? ", and full integration, not the reduced one" : "");
-          break;
-        }
-    }
-    for (int k = 0; d->etype < 0 && k < NNOELEMENT; k++)
-      if (strcasecmp(v, deck_no_element[k].name) == 0)
-        return ERR("element TYPE=%s: %s", deck_no_element[k].name, deck_no_element[k].hint);
-    if (d->etype < 0)
-      return ERR("element TYPE=%.40s is unknown; use M3D3, M3D4, M3D6, M3D8, M3D9, T3D2 or MASS (or a "
-                 "mesher's CPS3, S3, S3R, STRI3, CPS4, CPS4R, S4, S4R, M3D4R, CPS6, STRI65, S6, CPS8, "
-                 "CPS8R, S8R, M3D8R, S9R5, read as membranes)", v);
-    d->elset = -1; d->npend = 0;
-    if ((v = param_get(d, "ELSET"))) { CALL(check_name(d, v, "element set name")); d->elset = set_find_or_create(d, 1, v, &created); }
-    break;
-  case K_NSET: case K_ELSET:
-    d->set_is_elem = d->kw == K_ELSET;
-    CALL(param_need(d, d->set_is_elem ? "ELSET" : "NSET", &v));
-    CALL(check_name(d, v, d->set_is_elem ? "element set name" : "node set name"));
-    d->generate = param_get(d, "GENERATE") != NULL;
-    d->set = set_find_or_create(d, d->set_is_elem, v, &created);
-    mark_fit(d, (size_t)(d->set_is_elem ? m->nelem : m->nnode));
-    {
-      const set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
-      for (gidx i = 0; i < s->n; i++) d->mark[s->idx[i]] = 1;
-    }
-    break;
-  case K_MATERIAL:
-    CALL(param_need(d, "NAME", &v));
-    CALL(check_name(d, v, "material name"));
-    if (model_find_material(m, v) >= 0) return ERR("material '%.79s' is defined twice", v);
-    PUSH(m->mats, m->nmat);
-    memset(&m->mats[m->nmat], 0, sizeof m->mats[0]);
-    snprintf(m->mats[m->nmat].name, MODEL_NAME_LEN, "%s", v);
-    d->mat = m->nmat++;
-    break;
-  case K_ELASTIC: case K_DENSITY: case K_DAMPING: case K_NOCOMP:
-    if (d->mat < 0) return ERR("*%s is a material option: put it right after a *MATERIAL line (or another of its options)", kwname(d->kw));
-    if (d->kw == K_ELASTIC && cur_mat(d)->has_elastic) return ERR("material '%s' has *ELASTIC twice", cur_mat(d)->name);
-    if (d->kw == K_ELASTIC && (v = param_get(d, "TYPE")) && strcasecmp(v, "ISOTROPIC") != 0 && strcasecmp(v, "ISO") != 0)
-      return ERR("*ELASTIC, TYPE=%.40s is not supported: parasol's materials are isotropic (TYPE=ISOTROPIC, the default)", v);
-    if (d->kw == K_DAMPING) {
-      const char *va = param_get(d, "ALPHA"), *vb = param_get(d, "BETA");
-      if (!va && !vb) return ERR("*DAMPING needs ALPHA= (mass-proportional, 1/s) or BETA= (stiffness-proportional, s), or both");
-      real a = 0, b = 0;
-      if (va) CALL(parse_real(d, va, "damping ALPHA", &a));
-      if (a < 0) return ERR("damping ALPHA=%s must be >= 0", rtxt(a).s);
-      if (vb) CALL(parse_real(d, vb, "damping BETA", &b));
-      if (b < 0) return ERR("damping BETA=%s must be >= 0", rtxt(b).s);
-      cur_mat(d)->damping = a;
-      cur_mat(d)->damping_beta = b;
-    }
-    if (d->kw == K_NOCOMP) cur_mat(d)->no_compression = 1;
-    break;
-  case K_MEMSEC: case K_SOLSEC: case K_MASS: {
-    const char *es = NULL, *mat = "";
-    CALL(param_need(d, "ELSET", &es));
-    CALL(check_name(d, es, "element set name"));
-    if (d->kw != K_MASS) { CALL(param_need(d, "MATERIAL", &mat)); CALL(check_name(d, mat, "material name")); }
-    PUSH(m->secs, m->nsec);
-    PUSH(d->secnames, m->nsec);
-    m->secs[m->nsec] = (section){d->kw == K_MEMSEC ? SEC_MEMBRANE : d->kw == K_SOLSEC ? SEC_SOLID : SEC_MASS, -1, -1, 0, d->line};
-    snprintf(d->secnames[m->nsec].elset, MODEL_NAME_LEN, "%s", es);
-    snprintf(d->secnames[m->nsec].mat, MODEL_NAME_LEN, "%s", mat);
-    m->nsec++;
-    break;
+  d->set_is_elem = d->kw == K_ELSET;
+  CALL(param_need(d, d->set_is_elem ? "ELSET" : "NSET", &v));
+  CALL(check_name(d, v, d->set_is_elem ? "element set name" : "node set name"));
+  d->generate = param_get(d, "GENERATE") != NULL;
+  d->set = set_find_or_create(d, d->set_is_elem, v, &created);
+  mark_fit(d, (size_t)(d->set_is_elem ? m->nelem : m->nnode));
+  const set *s = d->set_is_elem ? &m->elsets[d->set] : &m->nsets[d->set];
+  for (gidx i = 0; i < s->n; i++) d->mark[s->idx[i]] = 1;
+  return 0;
+}
+
+static int begin_material(deck *d)
+{
+  model *m = d->m;
+  const char *v = NULL;
+  CALL(param_need(d, "NAME", &v));
+  CALL(check_name(d, v, "material name"));
+  if (model_find_material(m, v) >= 0) return ERR("material '%.79s' is defined twice", v);
+  PUSH(m->mats, m->nmat);
+  memset(&m->mats[m->nmat], 0, sizeof m->mats[0]);
+  snprintf(m->mats[m->nmat].name, MODEL_NAME_LEN, "%s", v);
+  d->mat = m->nmat++;
+  return 0;
+}
+
+/* The material options (KW_MATERIAL_OPTION) follow a *MATERIAL line or one another. */
+static int begin_material_option(deck *d)
+{
+  if (d->mat < 0) return ERR("*%s is a material option: put it right after a *MATERIAL line (or another of its options)", kwname(d->kw));
+  return 0;
+}
+
+static int begin_elastic(deck *d)
+{
+  const char *v;
+  CALL(begin_material_option(d));
+  if (cur_mat(d)->has_elastic) return ERR("material '%s' has *ELASTIC twice", cur_mat(d)->name);
+  if ((v = param_get(d, "TYPE")) && strcasecmp(v, "ISOTROPIC") != 0 && strcasecmp(v, "ISO") != 0)
+    return ERR("*ELASTIC, TYPE=%.40s is not supported: parasol's materials are isotropic (TYPE=ISOTROPIC, the default)", v);
+  return 0;
+}
+
+static int begin_damping(deck *d)
+{
+  CALL(begin_material_option(d));
+  const char *va = param_get(d, "ALPHA"), *vb = param_get(d, "BETA");
+  if (!va && !vb) return ERR("*DAMPING needs ALPHA= (mass-proportional, 1/s) or BETA= (stiffness-proportional, s), or both");
+  real a = 0, b = 0;
+  if (va) CALL(parse_real(d, va, "damping ALPHA", &a));
+  if (a < 0) return ERR("damping ALPHA=%s must be >= 0", rtxt(a).s);
+  if (vb) CALL(parse_real(d, vb, "damping BETA", &b));
+  if (b < 0) return ERR("damping BETA=%s must be >= 0", rtxt(b).s);
+  cur_mat(d)->damping = a;
+  cur_mat(d)->damping_beta = b;
+  return 0;
+}
+
+static int begin_nocomp(deck *d)
+{
+  CALL(begin_material_option(d));
+  cur_mat(d)->no_compression = 1;
+  return 0;
+}
+
+/* *MEMBRANE SECTION, *SOLID SECTION, *MASS: the names are kept; model_finish finds the set
+ * and the material (a deck may define them after the section). */
+static int begin_section(deck *d)
+{
+  model *m = d->m;
+  const char *es = NULL, *mat = "";
+  CALL(param_need(d, "ELSET", &es));
+  CALL(check_name(d, es, "element set name"));
+  if (d->kw != K_MASS) { CALL(param_need(d, "MATERIAL", &mat)); CALL(check_name(d, mat, "material name")); }
+  PUSH(m->secs, m->nsec);
+  PUSH(d->secnames, m->nsec);
+  m->secs[m->nsec] = (section){d->kw == K_MEMSEC ? SEC_MEMBRANE : d->kw == K_SOLSEC ? SEC_SOLID : SEC_MASS, -1, -1, 0, d->line};
+  snprintf(d->secnames[m->nsec].elset, MODEL_NAME_LEN, "%s", es);
+  snprintf(d->secnames[m->nsec].mat, MODEL_NAME_LEN, "%s", mat);
+  m->nsec++;
+  return 0;
+}
+
+static int begin_ic(deck *d)
+{
+  const char *v = NULL;
+  CALL(param_need(d, "TYPE", &v));
+  if (strcasecmp(v, "VELOCITY") == 0) d->ic_stress = 0;
+  else if (strcasecmp(v, "STRESS") == 0) d->ic_stress = 1;
+  else return ERR("*INITIAL CONDITIONS TYPE=%.40s is unknown; use VELOCITY or STRESS", v);
+  return 0;
+}
+
+static int begin_amplitude(deck *d)
+{
+  model *m = d->m;
+  const char *v = NULL;
+  CALL(param_need(d, "NAME", &v));
+  CALL(check_name(d, v, "amplitude name"));
+  if (model_find_amplitude(m, v) >= 0) return ERR("amplitude '%.79s' is defined twice", v);
+  PUSH(m->amps, m->namp);
+  memset(&m->amps[m->namp], 0, sizeof m->amps[0]);
+  snprintf(m->amps[m->namp].name, MODEL_NAME_LEN, "%s", v);
+  d->amp = m->namp++;
+  d->amp_have_t = 0;
+  return 0;
+}
+
+/* *STEP closes the model data (the first one) and opens a step before its parameters are
+ * judged, so that its lines read on after an error in them. */
+static int begin_step(deck *d)
+{
+  model *m = d->m;
+  const char *v;
+  if (!d->model_done) CALL(model_finish(d));
+  PUSH(m->steps, m->nstep);
+  memset(&m->steps[m->nstep], 0, sizeof m->steps[0]);
+  m->steps[m->nstep].kind = -1;
+  m->steps[m->nstep].line = d->line;
+  m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
+                                            PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT, TANGENT_DEFAULT,
+                                            MASS_DEFAULT};
+  m->nstep++;
+  d->in_step = 1; d->step_line = d->line;
+  d->file_freq &= 1;
+  if ((v = param_get(d, "NLGEOM")) && v[0] && strcasecmp(v, "YES") != 0)
+    return ERR("NLGEOM=%.40s: parasol is always geometrically nonlinear; write NLGEOM or NLGEOM=YES", v);
+  if ((v = param_get(d, "INC"))) CALL(parse_int(d, v, "INC", 1, INT_MAX, &cur_step(d)->max_inc));
+  return 0;
+}
+
+static int begin_endstep(deck *d)
+{
+  step *st = cur_step(d);
+  if (st->kind < 0) return derr(d, d->line, "the step opened at %s has no *DYNAMIC or *STATIC", at_line(d, st->line, d->line).s);
+  bc_dedup(d, st->bcs, &st->nbc);
+  cload_dedup(d, st->cloads, &st->ncload);
+  d->in_step = 0;
+  return 0;
+}
+
+/* The parameters of *DYNAMIC that steer automatic increments: refused with DIRECT. */
+static int dynamic_auto_params(deck *d, step *st)
+{
+  const char *v;
+  if ((v = param_get(d, "ERROR TOL"))) {
+    if (st->direct)
+      return ERR("ERROR TOL sets the accuracy of automatic increments; DIRECT fixes them: give one or the other");
+    CALL(parse_real(d, v, "ERROR TOL", &st->err_tol));
+    if (!(st->err_tol > 0 && st->err_tol <= 1))
+      return ERR("ERROR TOL=%s must lie in (0, 1] (the local error per increment, relative)", rtxt(st->err_tol).s);
   }
-  case K_IC:
-    CALL(param_need(d, "TYPE", &v));
-    if (strcasecmp(v, "VELOCITY") == 0) d->ic_stress = 0;
-    else if (strcasecmp(v, "STRESS") == 0) d->ic_stress = 1;
-    else return ERR("*INITIAL CONDITIONS TYPE=%.40s is unknown; use VELOCITY or STRESS", v);
-    break;
-  case K_AMPLITUDE:
-    CALL(param_need(d, "NAME", &v));
-    CALL(check_name(d, v, "amplitude name"));
-    if (model_find_amplitude(m, v) >= 0) return ERR("amplitude '%.79s' is defined twice", v);
-    PUSH(m->amps, m->namp);
-    memset(&m->amps[m->namp], 0, sizeof m->amps[0]);
-    snprintf(m->amps[m->namp].name, MODEL_NAME_LEN, "%s", v);
-    d->amp = m->namp++;
-    d->amp_have_t = 0;
-    break;
-  case K_STEP: {
-    if (!d->model_done) CALL(model_finish(d));
-    PUSH(m->steps, m->nstep);
-    memset(&m->steps[m->nstep], 0, sizeof m->steps[0]);
-    m->steps[m->nstep].kind = -1;
-    m->steps[m->nstep].line = d->line;
-    m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
-                                              PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT, TANGENT_DEFAULT,
-                                              MASS_DEFAULT};
-    m->nstep++;
-    d->in_step = 1; d->step_line = d->line;
-    d->file_freq &= 1;
-    /* the step is open before its parameters are judged, so that its lines read on */
-    if ((v = param_get(d, "NLGEOM")) && v[0] && strcasecmp(v, "YES") != 0)
-      return ERR("NLGEOM=%.40s: parasol is always geometrically nonlinear; write NLGEOM or NLGEOM=YES", v);
-    if ((v = param_get(d, "INC"))) CALL(parse_int(d, v, "INC", 1, INT_MAX, &cur_step(d)->max_inc));
-    break;
-  }
-  case K_ENDSTEP: {
-    step *st = cur_step(d);
-    if (st->kind < 0) return derr(d, d->line, "the step opened at %s has no *DYNAMIC or *STATIC", at_line(d, st->line, d->line).s);
-    bc_dedup(d, st->bcs, &st->nbc);
-    cload_dedup(d, st->cloads, &st->ncload);
-    d->in_step = 0;
-    break;
-  }
-  case K_DYNAMIC: case K_STATIC: {
-    step *st = cur_step(d);
-    if (st->kind >= 0) return ERR("the step opened at %s already has a *%s; one procedure per step",
-                                  at_line(d, st->line, d->line).s, st->kind == STEP_DYNAMIC ? "DYNAMIC" : "STATIC");
-    st->kind = d->kw == K_DYNAMIC ? STEP_DYNAMIC : STEP_STATIC;
-    st->alpha = 0;
-    st->direct = param_get(d, "DIRECT") != NULL;
-    if (d->kw == K_DYNAMIC && (v = param_get(d, "ALPHA"))) {
-      CALL(parse_real(d, v, "ALPHA", &st->alpha));
-      if (st->alpha < -1.0 / 3.0 - 1e-12 || st->alpha > 0)
-        return ERR("HHT ALPHA=%s must lie in [-1/3, 0]", rtxt(st->alpha).s);
-    }
-    if (d->kw == K_DYNAMIC && (v = param_get(d, "ERROR TOL"))) {
-      if (st->direct)
-        return ERR("ERROR TOL sets the accuracy of automatic increments; DIRECT fixes them: give one or the other");
-      CALL(parse_real(d, v, "ERROR TOL", &st->err_tol));
-      if (!(st->err_tol > 0 && st->err_tol <= 1))
-        return ERR("ERROR TOL=%s must lie in (0, 1] (the local error per increment, relative)", rtxt(st->err_tol).s);
-    }
-    if (d->kw == K_DYNAMIC && (v = param_get(d, "NEWTON TARGET"))) {
-      if (st->direct)
-        return ERR("NEWTON TARGET steers automatic increments; DIRECT fixes them: give one or the other");
-      CALL(parse_int(d, v, "NEWTON TARGET", 1, 1000, &st->newton_target));
-    }
-    break;
-  }
-  case K_DLOAD: case K_CLOAD:
-    d->load_amp = -1;
-    if ((v = param_get(d, "AMPLITUDE")) && (d->load_amp = model_find_amplitude(m, v)) < 0)
-      return ERR("AMPLITUDE=%.79s is not defined: no *AMPLITUDE before this line has that name", v);
-    break;
-  case K_SOLVER:
-    CALL(kw_solver(d, d->in_step ? &cur_step(d)->solver : &m->solver));
-    break;
-  case K_OUTPUT: {
-    int f = 0;
-    real iv = 0;
-    CALL(param_every(d, 1, &f, &iv));
-    if (d->in_step) { cur_step(d)->output_freq = f; cur_step(d)->output_interval = iv; }
-    else { m->output_freq = f; m->output_interval = iv; }
-    d->file_freq &= d->in_step ? 1 : 2;   /* a *NODE FILE after it starts anew */
-    break;
-  }
-  case K_NODEFILE: case K_ELFILE: {
-    /* CalculiX's frame requests: FREQUENCY=n (default 1) as *OUTPUT's; the smallest of a
-     * scope's *NODE FILE and *EL FILE wins, as ccx writes both into one file */
-    int f = 1;
-    if ((v = param_get(d, "FREQUENCY"))) CALL(parse_int(d, v, "FREQUENCY", 1, INT_MAX, &f));
-    if ((v = param_get(d, "OUTPUT")) && strcasecmp(v, "2D") != 0 && strcasecmp(v, "3D") != 0)
-      return ERR("OUTPUT=%.40s is unknown; use 2D or 3D (parasol's frames are the membrane surface either way)", v);
-    int *freq = d->in_step ? &cur_step(d)->output_freq : &m->output_freq;
-    real *iv = d->in_step ? &cur_step(d)->output_interval : &m->output_interval;
-    int both = d->in_step ? 2 : 1;   /* bit for the scope: model 1, step 2 */
-    if ((d->file_freq & both) && *freq > 0 && *freq < f) f = *freq;
-    *freq = f; *iv = 0;
-    d->file_freq |= both;
-    break;
-  }
-  case K_NODEPRINT: {
-    node_print p = {-1, 1, 0, 0, 1, d->kw_line};
-    CALL(param_need(d, "NSET", &v));
-    if ((p.nset = model_find_nset(m, v)) < 0)
-      return ERR("NSET=%.79s is not defined: no *NSET or *NODE, NSET= defines it", v);
-    CALL(param_every(d, 0, &p.freq, &p.interval));
-    if (p.interval > 0) p.freq = 0;
-    node_print **list = d->in_step ? &cur_step(d)->prints : &m->prints;
-    int *n = d->in_step ? &cur_step(d)->nprint : &m->nprint;
-    PUSH(*list, *n);
-    (*list)[(*n)++] = p;
-    break;
-  }
-  default: break;
+  if ((v = param_get(d, "NEWTON TARGET"))) {
+    if (st->direct)
+      return ERR("NEWTON TARGET steers automatic increments; DIRECT fixes them: give one or the other");
+    CALL(parse_int(d, v, "NEWTON TARGET", 1, 1000, &st->newton_target));
   }
   return 0;
+}
+
+/* *DYNAMIC / *STATIC: the step's procedure, one per step. */
+static int begin_procedure(deck *d)
+{
+  const char *v;
+  step *st = cur_step(d);
+  if (st->kind >= 0) return ERR("the step opened at %s already has a *%s; one procedure per step",
+                                at_line(d, st->line, d->line).s, st->kind == STEP_DYNAMIC ? "DYNAMIC" : "STATIC");
+  st->kind = d->kw == K_DYNAMIC ? STEP_DYNAMIC : STEP_STATIC;
+  st->alpha = 0;
+  st->direct = param_get(d, "DIRECT") != NULL;
+  if (d->kw != K_DYNAMIC) return 0;
+  if ((v = param_get(d, "ALPHA"))) {
+    CALL(parse_real(d, v, "ALPHA", &st->alpha));
+    if (st->alpha < -1.0 / 3.0 - 1e-12 || st->alpha > 0)
+      return ERR("HHT ALPHA=%s must lie in [-1/3, 0]", rtxt(st->alpha).s);
+  }
+  return dynamic_auto_params(d, st);
+}
+
+/* *DLOAD / *CLOAD, AMPLITUDE=: the amplitude their data lines follow (-1: constant). */
+static int begin_load(deck *d)
+{
+  const char *v;
+  d->load_amp = -1;
+  if ((v = param_get(d, "AMPLITUDE")) && (d->load_amp = model_find_amplitude(d->m, v)) < 0)
+    return ERR("AMPLITUDE=%.79s is not defined: no *AMPLITUDE before this line has that name", v);
+  return 0;
+}
+
+static int begin_solver(deck *d)
+{
+  return kw_solver(d, d->in_step ? &cur_step(d)->solver : &d->m->solver);
+}
+
+static int begin_output(deck *d)
+{
+  model *m = d->m;
+  int f = 0;
+  real iv = 0;
+  CALL(param_every(d, 1, &f, &iv));
+  if (d->in_step) { cur_step(d)->output_freq = f; cur_step(d)->output_interval = iv; }
+  else { m->output_freq = f; m->output_interval = iv; }
+  d->file_freq &= d->in_step ? 1 : 2;   /* a *NODE FILE after it starts anew */
+  return 0;
+}
+
+/* *NODE FILE / *EL FILE, CalculiX's frame requests: FREQUENCY=n (default 1) as *OUTPUT's; the
+ * smallest of a scope's *NODE FILE and *EL FILE wins, as ccx writes both into one file. */
+static int begin_filefreq(deck *d)
+{
+  model *m = d->m;
+  const char *v;
+  int f = 1;
+  if ((v = param_get(d, "FREQUENCY"))) CALL(parse_int(d, v, "FREQUENCY", 1, INT_MAX, &f));
+  if ((v = param_get(d, "OUTPUT")) && strcasecmp(v, "2D") != 0 && strcasecmp(v, "3D") != 0)
+    return ERR("OUTPUT=%.40s is unknown; use 2D or 3D (parasol's frames are the membrane surface either way)", v);
+  int *freq = d->in_step ? &cur_step(d)->output_freq : &m->output_freq;
+  real *iv = d->in_step ? &cur_step(d)->output_interval : &m->output_interval;
+  int both = d->in_step ? 2 : 1;   /* bit for the scope: model 1, step 2 */
+  if ((d->file_freq & both) && *freq > 0 && *freq < f) f = *freq;
+  *freq = f; *iv = 0;
+  d->file_freq |= both;
+  return 0;
+}
+
+static int begin_nodeprint(deck *d)
+{
+  model *m = d->m;
+  const char *v = NULL;
+  node_print p = {-1, 1, 0, 0, 1, d->kw_line};
+  CALL(param_need(d, "NSET", &v));
+  if ((p.nset = model_find_nset(m, v)) < 0)
+    return ERR("NSET=%.79s is not defined: no *NSET or *NODE, NSET= defines it", v);
+  CALL(param_every(d, 0, &p.freq, &p.interval));
+  if (p.interval > 0) p.freq = 0;
+  node_print **list = d->in_step ? &cur_step(d)->prints : &m->prints;
+  int *n = d->in_step ? &cur_step(d)->nprint : &m->nprint;
+  PUSH(*list, *n);
+  (*list)[(*n)++] = p;
+  return 0;
+}
+
+/* The begin of keyword line d->kw: a keyword that is no material option ends the current
+ * material (KW_MATERIAL_OPTION). */
+static int kw_begin(deck *d)
+{
+  const keyword_def *k = &deck_keywords[d->kw];
+  if (!(k->flags & KW_MATERIAL_OPTION)) d->mat = -1;
+  return k->begin ? k->begin(d) : 0;
 }
 
 /* Read a whole file into *out (NUL not appended) for deck_read and *INCLUDE: it stops at the
@@ -1576,7 +1716,7 @@ static int deck_load(const char *path, char **out, size_t *outlen, char *why, si
 
 /* *INCLUDE, INPUT=FILE: FILE (relative to the directory of the file that names it) becomes
  * the source read next; its lines continue the current keyword block. */
-static int include_begin(deck *d)
+static int begin_include(deck *d)
 {
   const char *v = NULL;
   CALL(param_need(d, "INPUT", &v));
@@ -1616,12 +1756,12 @@ static int keyword_line(deck *d, char *s)
   int kw = -1;
   for (int k = 1; k < NKEYWORDS; k++)
     if (strcmp(name, deck_keywords[k].name) == 0) { kw = k; break; }
-  if (kw == K_INCLUDE && !prc) {
+  if (kw >= 0 && (deck_keywords[kw].flags & KW_IN_BLOCK) && !prc) {
     /* not the end of the block: an included file may hold the block's data lines */
     int saved = d->kw;
-    d->kw = K_INCLUDE;
+    d->kw = kw;
     int rc = check_params(d);
-    if (!rc) rc = include_begin(d);
+    if (!rc) rc = deck_keywords[kw].begin(d);
     d->kw = saved;
     if (rc) { deck_note(d, rc); return DECK_STOP; }   /* the rest would miss what the file holds */
     return 0;
@@ -1695,43 +1835,53 @@ static int prints_check(deck *d)
 }
 
 /* ---- the line loop ---- */
+/* The next line of the deck and its *INCLUDE files into d->buf (counted in d->line): 1, 0 at
+ * the end of the deck, or DECK_STOP after an error that ends the reading (noted). */
+static int deck_next_line(deck *d)
+{
+  deck_src *sr = &d->src[d->depth];
+  while (sr->pos >= sr->len) {
+    if (d->depth == 0) return 0;
+    free(sr->owned);
+    sr->owned = NULL;
+    d->depth--;
+    deck_seg_push(d, d->src[d->depth].file, d->src[d->depth].line);   /* back in the parent */
+    sr = &d->src[d->depth];
+  }
+  if (sr->len > DECK_MAX_BYTES) { deck_note(d, derr(d, 0, "the deck is larger than %zu bytes", DECK_MAX_BYTES)); return DECK_STOP; }
+  const char *buf = sr->buf;
+  size_t pos = sr->pos, end = pos;
+  if (pos == 0 && sr->len >= 3 && (unsigned char)buf[0] == 0xEF && (unsigned char)buf[1] == 0xBB && (unsigned char)buf[2] == 0xBF)
+    pos = end = 3;
+  while (end < sr->len && buf[end] != '\n') end++;
+  if (d->line == INT_MAX) { deck_note(d, derr(d, 0, "the deck and its *INCLUDE files have more than %d lines", INT_MAX)); return DECK_STOP; }
+  d->line++;
+  sr->line++;
+  size_t n = end - pos;
+  sr->pos = end + 1;
+  if (n && buf[pos + n - 1] == '\r') n--;
+  if (n > DECK_MAX_LINE) { deck_note(d, ERR("line is %zu characters long; the limit is %d", n, DECK_MAX_LINE)); return DECK_STOP; }
+  for (size_t i = 0; i < n; i++) {
+    unsigned char c = (unsigned char)buf[pos + i];
+    if ((c < 0x20 && c != '\t') || c == 0x7f) {
+      deck_note(d, ERR("byte 0x%02x at column %zu: a deck is plain text (is this a binary file?)", c, i + 1));
+      return DECK_STOP;
+    }
+  }
+  memcpy(d->buf, buf + pos, n);
+  d->buf[n] = '\0';
+  return 1;
+}
+
 static int deck_parse(deck *d)
 {
   model *m = d->m;
   d->buf = ps_malloc(DECK_MAX_LINE + 2);
   d->field = ps_malloc((DECK_MAX_LINE + 2) * sizeof *d->field); /* commas + 1 */
   for (;;) {
-    deck_src *sr = &d->src[d->depth];
-    if (sr->pos >= sr->len) {
-      if (d->depth == 0) break;
-      free(sr->owned);
-      sr->owned = NULL;
-      d->depth--;
-      deck_seg_push(d, d->src[d->depth].file, d->src[d->depth].line);   /* back in the parent */
-      continue;
-    }
-    if (sr->len > DECK_MAX_BYTES) { deck_note(d, derr(d, 0, "the deck is larger than %zu bytes", DECK_MAX_BYTES)); return DECK_STOP; }
-    const char *buf = sr->buf;
-    size_t pos = sr->pos, end = pos;
-    if (pos == 0 && sr->len >= 3 && (unsigned char)buf[0] == 0xEF && (unsigned char)buf[1] == 0xBB && (unsigned char)buf[2] == 0xBF)
-      pos = end = 3;
-    while (end < sr->len && buf[end] != '\n') end++;
-    if (d->line == INT_MAX) { deck_note(d, derr(d, 0, "the deck and its *INCLUDE files have more than %d lines", INT_MAX)); return DECK_STOP; }
-    d->line++;
-    sr->line++;
-    size_t n = end - pos;
-    sr->pos = end + 1;
-    if (n && buf[pos + n - 1] == '\r') n--;
-    if (n > DECK_MAX_LINE) { deck_note(d, ERR("line is %zu characters long; the limit is %d", n, DECK_MAX_LINE)); return DECK_STOP; }
-    for (size_t i = 0; i < n; i++) {
-      unsigned char c = (unsigned char)buf[pos + i];
-      if ((c < 0x20 && c != '\t') || c == 0x7f) {
-        deck_note(d, ERR("byte 0x%02x at column %zu: a deck is plain text (is this a binary file?)", c, i + 1));
-        return DECK_STOP;
-      }
-    }
-    memcpy(d->buf, buf + pos, n);
-    d->buf[n] = '\0';
+    int got = deck_next_line(d);
+    if (got == DECK_STOP) return DECK_STOP;
+    if (!got) break;
     char *s = d->buf;
     while (is_blank(*s)) s++;
     if (!*s) continue;
@@ -1745,20 +1895,16 @@ static int deck_parse(deck *d)
       continue;
     }
     d->ndata++;
-    if (d->kw == K_HEADING) { data_heading(d, trim(s)); continue; }
-    static const char nodata[] = {[K_MATERIAL] = 1, [K_DAMPING] = 1, [K_NOCOMP] = 1, [K_STEP] = 1,
-                                  [K_ENDSTEP] = 1, [K_SOLVER] = 1, [K_OUTPUT] = 1, [K_NODEPRINT] = 0};
-    if (d->kw < (int)sizeof nodata && nodata[d->kw]) {
-      int k = d->kw;
+    const keyword_def *k = &deck_keywords[d->kw];
+    if (k->data == DATA_TEXT) { d->field[0] = trim(s); d->nfield = 1; NOTE(data_line(d)); continue; }
+    if (k->data == DATA_NONE) {
       d->kw = K_SKIP;
-      NOTE(ERR("*%s takes no data lines", kwname(k)));
+      NOTE(ERR("*%s takes no data lines", k->name));
       continue;
     }
-    if (d->ndata > 1 && (d->kw == K_ELASTIC || d->kw == K_DENSITY || d->kw == K_MEMSEC || d->kw == K_SOLSEC ||
-                         d->kw == K_MASS || d->kw == K_DYNAMIC || d->kw == K_STATIC || d->kw == K_NODEPRINT)) {
-      int k = d->kw;
+    if (k->data == DATA_ONE && d->ndata > 1) {
       d->kw = K_SKIP;
-      NOTE(ERR("*%s takes exactly one data line; this is a second one", kwname(k)));
+      NOTE(ERR("*%s takes exactly one data line; this is a second one", k->name));
       continue;
     }
     split_fields(d, s);
