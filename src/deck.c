@@ -1,9 +1,11 @@
 /* deck.c: the Abaqus-style keyword deck reader (DESIGN §8; every keyword in docs/INPUT.md).
  *
  * One pass over the text, line by line, with no recursion and no line longer than
- * DECK_MAX_LINE. *INCLUDE, INPUT= pushes the named file on a stack of sources (at most
- * DECK_MAX_INCLUDE deep) and its lines continue the current keyword block; lines are
- * counted globally across files and each message maps its line back to file:line through
+ * DECK_MAX_LINE. Each keyword is one row of deck_keywords: where it may appear, its
+ * parameters, its data-line shape and its begin, data-line and end functions.
+ * *INCLUDE, INPUT= pushes the named file on a stack of sources (at most DECK_MAX_INCLUDE
+ * deep) and its lines continue the current keyword block; lines are counted globally across
+ * files and each message maps its line back to file:line through
  * the list of segments (deck_loc). Definitions come before their use (nodes before the
  * elements and sets that name them, sets before the loads that use them), except that
  * sections find their element set and material when the model data ends (the first *STEP),
@@ -133,6 +135,9 @@ static void *grow(void *p, size_t n, size_t size)
   return p;
 }
 #define PUSH(arr, n) ((arr) = grow((arr), (size_t)(n), sizeof *(arr)))
+/* A zeroed item named nm at the end of arr (n items, a model array with a name field); its index. */
+#define PUSH_NAMED(arr, n, nm) (PUSH(arr, n), memset(&(arr)[n], 0, sizeof (arr)[0]), \
+                                snprintf((arr)[n].name, sizeof (arr)[n].name, "%s", (nm)), (n)++)
 
 /* ---- reader state ---- */
 typedef struct { char elset[MODEL_NAME_LEN], mat[MODEL_NAME_LEN]; } section_names;
@@ -483,11 +488,7 @@ static int set_create(deck *d, int elem, const char *name)
   model *m = d->m;
   set **sets = elem ? &m->elsets : &m->nsets;
   int *n = elem ? &m->nelset : &m->nnset;
-  PUSH(*sets, *n);
-  set *s = &(*sets)[*n];
-  memset(s, 0, sizeof *s);
-  snprintf(s->name, sizeof s->name, "%s", name);
-  return (*n)++;
+  return PUSH_NAMED(*sets, *n, name);
 }
 
 static int set_find_or_create(deck *d, int elem, const char *name, int *created)
@@ -1437,17 +1438,23 @@ static int begin_set(deck *d)
   return 0;
 }
 
+/* NAME= of *MATERIAL / *AMPLITUDE (what: "material", "amplitude"): a valid name that no earlier
+ * one of them has (find). */
+static int param_new_name(deck *d, const char *what, int (*find)(const model *, const char *), const char **out)
+{
+  char label[32];
+  CALL(param_need(d, "NAME", out));
+  snprintf(label, sizeof label, "%s name", what);
+  CALL(check_name(d, *out, label));
+  if (find(d->m, *out) >= 0) return ERR("%s '%.79s' is defined twice", what, *out);
+  return 0;
+}
+
 static int begin_material(deck *d)
 {
-  model *m = d->m;
   const char *v = NULL;
-  CALL(param_need(d, "NAME", &v));
-  CALL(check_name(d, v, "material name"));
-  if (model_find_material(m, v) >= 0) return ERR("material '%.79s' is defined twice", v);
-  PUSH(m->mats, m->nmat);
-  memset(&m->mats[m->nmat], 0, sizeof m->mats[0]);
-  snprintf(m->mats[m->nmat].name, MODEL_NAME_LEN, "%s", v);
-  d->mat = m->nmat++;
+  CALL(param_new_name(d, "material", model_find_material, &v));
+  d->mat = PUSH_NAMED(d->m->mats, d->m->nmat, v);
   return 0;
 }
 
@@ -1520,16 +1527,10 @@ static int begin_ic(deck *d)
 
 static int begin_amplitude(deck *d)
 {
-  model *m = d->m;
+  d->amp_have_t = 0;   /* no time waits for its value */
   const char *v = NULL;
-  CALL(param_need(d, "NAME", &v));
-  CALL(check_name(d, v, "amplitude name"));
-  if (model_find_amplitude(m, v) >= 0) return ERR("amplitude '%.79s' is defined twice", v);
-  PUSH(m->amps, m->namp);
-  memset(&m->amps[m->namp], 0, sizeof m->amps[0]);
-  snprintf(m->amps[m->namp].name, MODEL_NAME_LEN, "%s", v);
-  d->amp = m->namp++;
-  d->amp_have_t = 0;
+  CALL(param_new_name(d, "amplitude", model_find_amplitude, &v));
+  d->amp = PUSH_NAMED(d->m->amps, d->m->namp, v);
   return 0;
 }
 
