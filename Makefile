@@ -92,9 +92,10 @@ $(BUILD)/tests/%: tests/%.c $(LIB)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -o $@ $< $(LIB) $(LDFLAGS) $(LDLIBS)
 
+# -Itests: a bench may share the suite's helpers ("lib/amg_util.h", as the tests include them)
 $(BUILD)/experiments/%: experiments/%.c $(LIB)
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) -o $@ $< $(LIB) $(LDFLAGS) $(LDLIBS)
+	$(CC) $(CFLAGS) -Itests -o $@ $< $(LIB) $(LDFLAGS) $(LDLIBS)
 
 # parasol for SimGrid SMPI (libsimgrid-dev): run it with smpirun (experiments/speedup/smpi.sh)
 smpi:

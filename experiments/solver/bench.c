@@ -9,7 +9,7 @@
  * waved one). Times are the max over ranks of MPI_Wtime differences.
  *   bench [--n 50] [--reps 3]    (mpirun -np P for P ranks)
  * Prints a table; rank 0 also prints CSV lines starting with "csv,". */
-#include "../../tests/lib/amg_util.h"
+#include "lib/amg_util.h"
 #include "timing.h"
 
 static double tmax(MPI_Comm c, double t)
