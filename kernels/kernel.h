@@ -148,6 +148,12 @@ int pressure_force_elem(int type, const real *X, const real *u, real p, real *f,
 /* The same for an element whose reference is known not to be degenerate (membrane_geom_elem
  * returned KERN_OK for it): the check is skipped; same bits. */
 int pressure_force_elem_valid(int type, const real *X, const real *u, real p, real *f, real *Kl);
+/* The element's share of the volume a closed surface of such elements encloses, at X + u (u
+ * NULL: the reference), taken about the point c: -(1/3) of the integral of (x - c).n da with n
+ * the node-order normal, so that a positive pressure does work p dV. Exact for each type's
+ * own interpolation (pressure.c); 0 for a type that is not a membrane. *area (NULL: skip):
+ * the element's area there, on the same Gauss rule. */
+real pressure_volume_elem(int type, const real *X, const real *u, const real c[3], real *area);
 
 /* Gravity: f[3n] = m_a * g (per node, from the lumped masses m[n]). */
 void gravity_force_elem(int nnode, const real *m, const real g[3], real *f);

@@ -3,8 +3,15 @@
  *   Kl_ab = -df_a/du_b = p sum_g w N_a (dN_b/deta [x,xi]x - dN_b/dxi [x,eta]x)
  * with [v]x the cross-product matrix ([v]x w = v x w). Not symmetric. Gauss rules as for the
  * stiffness: exact for the polynomial integrands of flat T3 (1 pt), Q4 (2x2), Q8 and Q9 (3x3) and
- * straight-sided T6 (6 points, degree 4). */
+ * straight-sided T6 (6 points, degree 4).
+ * The element's share of the volume a closed surface encloses, on the same rules:
+ *   V_e = -(1/3) sum_g w (x - c).(x,xi x x,eta)
+ * so that the pressure's virtual work is p dV (the sign of f above). The integrand is
+ * polynomial: degree 1 on a flat T3 (1 point), 2 per direction on Q4 (2x2), 5 per direction
+ * on Q8 and Q9 (3x3), 4 on T6 (6 points, degree 4, curved sides too): every rule is exact. */
 #include "kernel.h"
+
+#include <math.h>
 
 /* The kernel; nn and check compile-time constants in the callers below. check = 0: the
  * caller knows the reference is not degenerate (membrane_geom_elem said so), and the
@@ -82,4 +89,28 @@ int pressure_force_elem_valid(int type, const real *X, const real *u, real p, re
   case ELEM_M3D8: return pressure_q8(X, u, p, f, Kl);
   default: return KERN_INVERTED;
   }
+}
+
+real pressure_volume_elem(int type, const real *X, const real *u, const real c[3], real *area)
+{
+  const kernel_rule *rule = kernel_rule_of(type, 0);
+  if (area) *area = 0;
+  if (!rule) return 0;
+  const int nn = rule->nn;
+  real x[3 * KERN_MAX_NODES], V = 0, A = 0;
+  for (int a = 0; a < nn; a++)
+    for (int i = 0; i < 3; i++) x[3 * a + i] = X[3 * a + i] + (u ? u[3 * a + i] : 0) - c[i];
+  for (int g = 0; g < rule->ng; g++) {
+    const real *N = rule->N + g * nn, *dx = rule->dNxi + g * nn, *de = rule->dNeta + g * nn;
+    real xg[3] = {0, 0, 0}, a1[3] = {0, 0, 0}, a2[3] = {0, 0, 0};
+    for (int a = 0; a < nn; a++)
+      for (int i = 0; i < 3; i++) {
+        xg[i] += N[a] * x[3 * a + i]; a1[i] += dx[a] * x[3 * a + i]; a2[i] += de[a] * x[3 * a + i];
+      }
+    const real n[3] = {a1[1] * a2[2] - a1[2] * a2[1], a1[2] * a2[0] - a1[0] * a2[2], a1[0] * a2[1] - a1[1] * a2[0]};
+    V += rule->w[g] * (xg[0] * n[0] + xg[1] * n[1] + xg[2] * n[2]);
+    A += rule->w[g] * sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+  if (area) *area = A;
+  return -V / 3;
 }
