@@ -337,6 +337,7 @@ static void run_free(run_ctx *rc)
   lbsr_destroy(&rc->lb);
   free(rc->pw);
 
+  absurd_free(rc);
   ebe_destroy(&rc->e);
 }
 
@@ -581,7 +582,8 @@ static int increment_failed(run_ctx *rc, const step_run *sr, solver_summary *sum
   sum->failed_step = sr->s;
   snprintf(sum->reason, sizeof sum->reason,
            "step %d at t=%.6g: %s after %d cut-backs (increment %.3g); last converged state %s%s",
-           sr->s + 1, sr->time_total + sr->t, inc_reason[r], sr->cut, sr->h, e2 ? "could not be written" : "written to ",
+           sr->s + 1, sr->time_total + sr->t, r == INC_ABSURD ? rc->absurd_why : inc_reason[r], sr->cut, sr->h,
+           e2 ? "could not be written" : "written to ",
            e2 ? "" : where);
   return ps_error(PS_ENUMERIC, "%s", sum->reason);
 }
@@ -747,11 +749,12 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->last_its = -1;
   rc->trace_newton = env()->trace_newton;
   model_scales(rc);
+  absurd_setup(rc);
   rc->inject_rank = env()->inject_rank;
   rc->inject_inc = env()->inject_inc;
   int need_two = 0;
   int err = run_spaces(rc, &need_two);
-  if (err) { ebe_destroy(&rc->e); return err; }
+  if (err) { absurd_free(rc); ebe_destroy(&rc->e); return err; }
   run_vectors(rc, need_two);
   err = run_outputs_open(rc);
   if (!err) {

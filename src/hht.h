@@ -51,6 +51,13 @@ real hht_local_error2(const hht_params *p, lidx n, const real *a0, const real *a
  * reference bounding-box diagonal) fails as absurd (docs/THEORY.md). */
 #define HHT_ABSURD 1000.0
 #define HHT_ABSURD_TEXT "1000"
+/* A closed pressure-loaded surface whose oriented enclosed volume falls below -HHT_INSIDE_OUT
+ * A0^{3/2} (A0 its reference area) has turned inside out: absurd too (docs/THEORY.md). */
+#define HHT_INSIDE_OUT 1e-3
+/* ... or, where the step's pressure inflates it, whose area falls below HHT_COLLAPSED A0 has
+ * collapsed (a bag that its load blows up drawn into a needle, of zero volume: absurd too; the
+ * inflating airbag keeps 0.958 A0). */
+#define HHT_COLLAPSED 0.1
 #define HHT_DT_GROW 2.0
 #define HHT_DT_SHRINK 0.25
 real hht_dt_factor(real r, int newton_its, int max_iter, int target, int cut);

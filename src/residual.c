@@ -5,6 +5,8 @@
 #include "timing.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* ---------- loads ---------- */
@@ -65,24 +67,50 @@ int residual(run_ctx *rc, int want_K)
   return comm_allreduce_int_max(rc->t, st);
 }
 
+void absurd_setup(run_ctx *rc)
+{
+  timing_start(PH_SETUP);
+  enclosure_find(rc->m, HHT_INSIDE_OUT, &rc->encl);
+  rc->absurd_red = vec(4 + 2 * rc->encl.nsurf);
+  timing_stop(PH_SETUP);
+}
+
+void absurd_free(run_ctx *rc)
+{
+  enclosure_free(&rc->encl);
+  free(rc->absurd_red);
+}
+
 /* A converged state whose nodes spread beyond HHT_ABSURD times the model's size (its
  * reference bounding-box diagonal) from their mean displacement is no answer: the increment
  * fails (cut back, then exit 2 with the reason) instead of being written out. The mean is
- * taken out so that a rigid translation (a payload falling far) stays an answer. Collective. */
+ * taken out so that a rigid translation (a payload falling far) stays an answer. Nor is one
+ * where a closed pressure-loaded surface turned inside out or, blown up by its pressure,
+ * collapsed (enclosure.h): its volumes and areas ride on the mean's reduction, one pass over
+ * the rank's surface elements; rc->absurd_why says which. Collective. */
 int absurd(run_ctx *rc)
 {
   timing_start(PH_CONVERGENCE);
-  real sum[4] = {0, 0, 0, (real)(rc->n / 3)}, umax = 0;
+  const int nv = 2 * rc->encl.nsurf;
+  real *sum = rc->absurd_red, umax = 0;
+  for (int k = 0; k < 4 + nv; k++) sum[k] = 0;
+  sum[3] = (real)(rc->n / 3);
   for (lidx i = 0; i < rc->n; i++) sum[i % 3] += rc->u1[i];
+  enclosure_volumes_local(&rc->encl, rc->d, rc->u1, sum + 4);
   timing_start(PH_GMRES_REDUCE);
-  comm_allreduce_sum(rc->t, sum, 4);
+  comm_allreduce_sum(rc->t, sum, 4 + nv);
   timing_stop(PH_GMRES_REDUCE);
   for (lidx i = 0; i < rc->n; i++) umax = fmax(umax, fabs(rc->u1[i] - sum[i % 3] / fmax(sum[3], 1)));
   timing_start(PH_GMRES_REDUCE);
   comm_allreduce_max(rc->t, &umax, 1);
   timing_stop(PH_GMRES_REDUCE);
   timing_stop(PH_CONVERGENCE);
-  return !(umax <= HHT_ABSURD * rc->model_size);
+  if (!(umax <= HHT_ABSURD * rc->model_size)) {
+    snprintf(rc->absurd_why, sizeof rc->absurd_why, "nodes spread beyond " HHT_ABSURD_TEXT " times the model's size");
+    return 1;
+  }
+  return enclosure_inside_out(&rc->encl, rc->step_of_so, HHT_INSIDE_OUT, HHT_COLLAPSED, sum + 4, rc->absurd_why,
+                              sizeof rc->absurd_why) >= 0;
 }
 
 void initial_acceleration(run_ctx *rc, real t, real ramp)

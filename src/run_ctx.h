@@ -9,6 +9,7 @@
 #include "coarse.h"
 #include "csvlog.h"
 #include "ebe.h"
+#include "enclosure.h"
 #include "error.h"
 #include "hht.h"
 #include "history.h"
@@ -57,6 +58,9 @@ typedef struct {
                                 * solve with them); 0 after a cut-back, a new step or a checkpoint */
   real disp_floor;             /* smallest displacement scale of the correction test (below) */
   real model_size;             /* reference bounding-box diagonal (absurd states, HHT_ABSURD) */
+  enclosure encl;              /* the closed pressure-loaded surfaces (absurd states, HHT_INSIDE_OUT) */
+  real *absurd_red;            /* absurd()'s reduction: the mean displacement, then the volumes */
+  char absurd_why[128];        /* why the last absurd state was absurd */
   real corr_tol;               /* automatic dynamic increments: NEWTON_CORRECTION_FRACTION x ERROR TOL
                                 * (the correction test's floor); 0 otherwise */
   int precond_auto;            /* the step's block Jacobi is the default: may fall back to AMG */
@@ -115,6 +119,9 @@ void mass_product(run_ctx *rc, real *z, real *y);
 void nodal_loads(run_ctx *rc, real t, real ramp, real *P);
 void kinematics(run_ctx *rc);
 int residual(run_ctx *rc, int want_K);
+/* The set-up of absurd() (the closed surfaces, the whole model's: every rank the same), and its end. */
+void absurd_setup(run_ctx *rc);
+void absurd_free(run_ctx *rc);
 int absurd(run_ctx *rc);
 void initial_acceleration(run_ctx *rc, real t, real ramp);
 
