@@ -7,7 +7,13 @@
 #    F t^2 / 2 exactly (Newmark is exact under a constant acceleration), within the limit of
 #    1000 times the model's size from the mean displacement (F = 1e3 N: 500 m, spread 250 m)
 #    the run completes and matches to 1e-12; at F = 1e6 N the nodes spread past 1000 m by
-#    t = 0.045 s: exit 2 with that reason, and no printed row beyond the limit.
+#    t = 0.045 s: exit 2 with that reason, and no printed row beyond the limit;
+#  - the 2x2 airbag at BAG, P, 1e12 (issue 24): the bag blows up to tens of metres in a
+#    microsecond, its perimeter drawn onto the axis, and its sheets pass through each other; it
+#    once ran to the end (exit 0, |u| ~ 0.1 m, a different answer for each increment). Now the
+#    closed surface's collapse and inversion are absurd (docs/THEORY.md "Absurd states"): exit 2
+#    with the reason on 1 and 2 ranks, and the history's last row is the last converged state
+#    (the time of the reason), none after it.
 . tests/lib/common.sh
 "$PARASOL" gen airbag --n 2 --steps 1 --dt 1000 --print 1 > "$T/a.inp" || fail "gen airbag"
 "$PARASOL" run "$T/a.inp" --quiet --out "$T/a" 2> "$T/a.err"; rc=$?
@@ -32,4 +38,17 @@ grep -q "nodes spread beyond 1000 times the model's size" "$T/m6.err" || fail "F
 # the spread from the mean is u1 / 2 (the fixed node at 0): no row may pass 1000 m
 awk -F, 'NR > 1 && $3 / 2 > 1000 { print "row past the limit: " $0; exit 1 }' "$T/m6/history-FREE.csv" ||
   fail "F = 1e6: an absurd row was written"
+"$PARASOL" gen airbag --n 2 --steps 50 --print 1 | sed 's/^BAG, P, .*/BAG, P, 1e12/' > "$T/p.inp" || fail "gen airbag"
+grep -q '^BAG, P, 1e12$' "$T/p.inp" || fail "P = 1e12: no pressure line to change"
+for np in 1 2; do
+  timeout 120 mpirun --oversubscribe -np $np "$PARASOL" run "$T/p.inp" --quiet --out "$T/p$np" 2> "$T/p$np.err"; rc=$?
+  [ "$rc" = 2 ] || fail "P = 1e12, $np ranks: exit $rc (want 2): $(cat "$T/p$np.err")"
+  grep -Eq "a closed pressure-loaded surface (turned inside out \(enclosed volume -|collapsed \(area )" "$T/p$np.err" ||
+    fail "P = 1e12, $np ranks: reason: $(cat "$T/p$np.err")"
+  tf=$(sed -n 's/.*step 1 at t=\([^:]*\):.*/\1/p' "$T/p$np.err")
+  [ -n "$tf" ] || fail "P = 1e12, $np ranks: no failure time in: $(cat "$T/p$np.err")"
+  awk -F, -v tf="$tf" 'NR > 1 { if ($1 > tf * (1 + 1e-5)) { print "row past the last converged state: " $0; exit 1 }; last = $1 }
+                       END { if (last < tf * (1 - 1e-5)) { print "last row at " last ", the last converged state at " tf; exit 1 } }' \
+    "$T/p$np/history-CENTER.csv" || fail "P = 1e12, $np ranks: history"
+done
 exit 0
