@@ -20,7 +20,7 @@
 static const char *inc_reason[] = {"converged", "Newton did not converge", "an element inverted",
                                    "NaN or Inf in the residual", "the AMG preconditioner failed",
                                    "the local error estimate asks for an increment below the minimum",
-                                   "nodes spread beyond " HHT_ABSURD_TEXT " times the model's size"};
+                                   "an absurd state (run_ctx.absurd_why says which)"};
 
 solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o)
 {

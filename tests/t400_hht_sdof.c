@@ -4,7 +4,9 @@
  * spectral radius of the amplification matrix at Omega -> infinity equals (1+alpha)/(1-alpha);
  * the predictors' first iterates give a1 = 0 (Newmark) and a1 = a0 (Taylor); the
  * Eisenstat-Walker forcing term: 0.1 first, 0.9 (r/r_prev)^2 after, its safeguard, cap and
- * floor, and at least 0.5 once the residual meets Newton's tolerance. */
+ * floor, and at least 0.5 once the residual meets Newton's tolerance; the automatic increments'
+ * factor: 0.9 r^-1/3, NEWTON TARGET's bound and its floor, no growth after a cut-back or past
+ * half of MAX ITER. */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -99,9 +101,20 @@ static void check_forcing(void)
   if (hht_ew_forcing(1, 1e-3, 1.0, 0.5, fl, 1e-9) != 0.1) FAIL("safeguard/cap");
 }
 
+static void check_factor(void)
+{
+  /* the factor: error alone, capped by the target, no growth after a cut or a hard Newton */
+  if (fabs(hht_dt_factor(0.125, 3, 20, 3, 0) - 1.8) > 1e-15) FAIL("factor: 0.9 r^-1/3 at r = 1/8");
+  if (hht_dt_factor(0.125, 6, 20, 3, 0) != 0.5) FAIL("factor: target 3 / 6 iterations");
+  if (hht_dt_factor(0.125, 20, 20, 3, 0) != HHT_DT_SHRINK) FAIL("factor: the target's bound floors at 1/4");
+  if (hht_dt_factor(0.125, 6, 20, 0, 1) != 1.0) FAIL("factor: no growth after a cut-back");
+  if (hht_dt_factor(0.125, 11, 20, 0, 0) != 1.0) FAIL("factor: no growth past half of MAX ITER");
+}
+
 int main(void)
 {
   check_forcing();
+  check_factor();
   /* the predictors' first iterates */
   for (int pr = 0; pr < 2; pr++) {
     hht_params p = hht_params_make(-0.2, 0.01);
