@@ -1358,17 +1358,24 @@ static int param_every(deck *d, int need, int *freq, real *interval)
   return 0;
 }
 
-static int kw_solver(deck *d, solver_opts *o)
+/* The numeric value sv of *SOLVER (solver_values) into its field of o (left as it is when
+ * not given), checked against its range. */
+static int param_value(deck *d, const solver_value *sv, solver_opts *o)
 {
+  char *field = (char *)o + sv->field;
+  if (sv->integer) return param_intv(d, sv->param, (int)sv->lo, (int)sv->hi, (int *)(void *)field);
   int g;
   real v;
-  CALL(param_real(d, "NEWTON TOL", &v, &g));
-  if (g) { if (v <= 0) return ERR("NEWTON TOL %s must be > 0", rtxt(v).s); o->newton_tol = v; }
-  CALL(param_real(d, "GMRES TOL", &v, &g));
-  if (g) { if (v <= 0 || v >= 1) return ERR("GMRES TOL %s must lie in (0, 1)", rtxt(v).s); o->gmres_tol = v; }
-  CALL(param_intv(d, "MAX ITER", 1, INT_MAX, &o->max_iter));
-  CALL(param_intv(d, "RESTART", 1, SOLVER_RESTART_MAX, &o->restart));
-  CALL(param_intv(d, "MAX GMRES", 1, INT_MAX, &o->max_gmres));
+  CALL(param_real(d, sv->param, &v, &g));
+  if (!g) return 0;
+  if (!(v > sv->lo) || (sv->hi > 0 && !(v < sv->hi))) return ERR("%s %s %s", sv->param, rtxt(v).s, sv->range);
+  *(real *)(void *)field = v;
+  return 0;
+}
+
+static int kw_solver(deck *d, solver_opts *o)
+{
+  for (int k = 0; k < SOLVER_NVALUE; k++) CALL(param_value(d, &solver_values[k], o));
   for (int c = 0; c < SOLVER_NCHOICE; c++) CALL(param_choice(d, &solver_choices[c], o));
   return 0;
 }

@@ -3,6 +3,7 @@
 #include "error.h"
 #include "kernel.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <stddef.h>
@@ -160,6 +161,16 @@ const solver_choice solver_choices[SOLVER_NCHOICE] = {
 };
 #undef CHOICE
 
+#define VALUE(param, field, integer, lo, hi, range, def) {param, offsetof(solver_opts, field), integer, lo, hi, range, def}
+const solver_value solver_values[SOLVER_NVALUE] = {
+  [SOLVER_NEWTON_TOL] = VALUE("NEWTON TOL", newton_tol, 0, 0, 0, "must be > 0", 1e-6),
+  [SOLVER_GMRES_TOL] = VALUE("GMRES TOL", gmres_tol, 0, 0, 1, "must lie in (0, 1)", 1e-6),
+  [SOLVER_MAX_ITER] = VALUE("MAX ITER", max_iter, 1, 1, INT_MAX, NULL, 20),
+  [SOLVER_RESTART] = VALUE("RESTART", restart, 1, 1, SOLVER_RESTART_MAX, NULL, 30),
+  [SOLVER_MAX_GMRES] = VALUE("MAX GMRES", max_gmres, 1, 1, INT_MAX, NULL, 2000),
+};
+#undef VALUE
+
 const char *solver_choice_name(const solver_choice *c, int v) { return v > 0 && v < c->nnames ? c->names[v] : c->names[0]; }
 
 int solver_choice_value(const solver_choice *c, const char *name)
@@ -197,13 +208,24 @@ solver_opts model_solver_opts(const model *m, int s)
    * cut-backs with them on 1, 2 and 3 ranks (4/12/11 against 1/3/8, 40 steps — inside
    * FRESH's own spread, 3 to 27 with NEWTON TOL 0.9e-6 to 1.1e-6): like EW, decks and runs
    * ask for it (--tangent kept; the demo does; docs/THEORY.md). */
-  const solver_opts def = {1e-6, 20, 1e-6, 30, 2000, PRECOND_BJACOBI, FORCING_EW, PREDICT_NEWMARK,
+  const solver_opts def = {0, 0, 0, 0, 0, PRECOND_BJACOBI, FORCING_EW, PREDICT_NEWMARK,
                            PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH, MASS_LUMPED};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
-  solver_opts o;
-#define PICK(f, unset) o.f = ss->f != (unset) && ss->f >= 0 ? ss->f : (ms->f != (unset) && ms->f >= 0 ? ms->f : def.f)
-  PICK(newton_tol, -1); PICK(max_iter, -1); PICK(gmres_tol, -1); PICK(restart, -1); PICK(max_gmres, -1);
-#undef PICK
+  solver_opts o = def;
+  /* the numeric values (solver_values): the step's, else the model's, else the default; a
+   * value < 0 is "not given" */
+  for (int k = 0; k < SOLVER_NVALUE; k++) {
+    const solver_value *v = &solver_values[k];
+    const char *st = (const char *)ss + v->field, *mo = (const char *)ms + v->field;
+    char *out = (char *)&o + v->field;
+    if (v->integer) {
+      int a = *(const int *)(const void *)st, b = *(const int *)(const void *)mo;
+      *(int *)(void *)out = a >= 0 ? a : (b >= 0 ? b : (int)v->def);
+    } else {
+      real a = *(const real *)(const void *)st, b = *(const real *)(const void *)mo;
+      *(real *)(void *)out = a >= 0 ? a : (b >= 0 ? b : v->def);
+    }
+  }
   /* the enum choices: 0 (PRECOND_DEFAULT, ...) is "not given"; the product stays so when
    * neither gives it (product_resolve decides, after --precond) */
 #define PICK_ENUM(f) o.f = ss->f ? ss->f : (ms->f ? ms->f : def.f)

@@ -153,6 +153,22 @@ static inline int solver_choice_get(const solver_opts *o, const solver_choice *c
 /* The largest GMRES restart (*SOLVER, RESTART=): GMRES(m) keeps m + 1 basis vectors per rank */
 #define SOLVER_RESTART_MAX 1000
 
+/* The numeric *SOLVER values, one row each (the deck reads them in this order): the deck
+ * parameter, the solver_opts field, int or real, the accepted range (integers lo..hi; reals
+ * lo < v, and v < hi where hi > 0), the words of a real's range error, and the default.
+ * The deck reader and model_solver_opts come from this table (model.c); they have no
+ * command-line option, header word or JSON key. */
+typedef struct {
+  const char *param;          /* "NEWTON TOL" */
+  size_t field;               /* offsetof(solver_opts, newton_tol) */
+  int integer;                /* 1: an int field; 0: a real one */
+  real lo, hi;                /* the range (above) */
+  const char *range;          /* reals: "must be > 0" */
+  real def;                   /* the default */
+} solver_value;
+enum { SOLVER_NEWTON_TOL, SOLVER_GMRES_TOL, SOLVER_MAX_ITER, SOLVER_RESTART, SOLVER_MAX_GMRES, SOLVER_NVALUE };
+extern const solver_value solver_values[SOLVER_NVALUE];
+
 typedef struct {
   int nset;       /* index into model.nsets */
   int freq;       /* every freq increments (>= 1); 0 when interval is given */
