@@ -1362,14 +1362,14 @@ static int param_every(deck *d, int need, int *freq, real *interval)
  * not given), checked against its range. */
 static int param_value(deck *d, const solver_value *sv, solver_opts *o)
 {
-  char *field = (char *)o + sv->field;
-  if (sv->integer) return param_intv(d, sv->param, (int)sv->lo, (int)sv->hi, (int *)(void *)field);
+  void *field = solver_value_field(o, sv);
+  if (sv->integer) return param_intv(d, sv->param, (int)sv->lo, (int)sv->hi, (int *)field);
   int g;
   real v;
   CALL(param_real(d, sv->param, &v, &g));
   if (!g) return 0;
   if (!(v > sv->lo) || (sv->hi > 0 && !(v < sv->hi))) return ERR("%s %s %s", sv->param, rtxt(v).s, sv->range);
-  *(real *)(void *)field = v;
+  *(real *)field = v;
   return 0;
 }
 

@@ -216,14 +216,14 @@ solver_opts model_solver_opts(const model *m, int s)
    * value < 0 is "not given" */
   for (int k = 0; k < SOLVER_NVALUE; k++) {
     const solver_value *v = &solver_values[k];
-    const char *st = (const char *)ss + v->field, *mo = (const char *)ms + v->field;
-    char *out = (char *)&o + v->field;
+    const void *st = solver_value_cfield(ss, v), *mo = solver_value_cfield(ms, v);
+    void *out = solver_value_field(&o, v);
     if (v->integer) {
-      int a = *(const int *)(const void *)st, b = *(const int *)(const void *)mo;
-      *(int *)(void *)out = a >= 0 ? a : (b >= 0 ? b : (int)v->def);
+      const int a = *(const int *)st, b = *(const int *)mo;
+      *(int *)out = a >= 0 ? a : (b >= 0 ? b : (int)v->def);
     } else {
-      real a = *(const real *)(const void *)st, b = *(const real *)(const void *)mo;
-      *(real *)(void *)out = a >= 0 ? a : (b >= 0 ? b : v->def);
+      const real a = *(const real *)st, b = *(const real *)mo;
+      *(real *)out = a >= 0 ? a : (b >= 0 ? b : v->def);
     }
   }
   /* the enum choices: 0 (PRECOND_DEFAULT, ...) is "not given"; the product stays so when

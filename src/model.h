@@ -168,6 +168,12 @@ typedef struct {
 } solver_value;
 enum { SOLVER_NEWTON_TOL, SOLVER_GMRES_TOL, SOLVER_MAX_ITER, SOLVER_RESTART, SOLVER_MAX_GMRES, SOLVER_NVALUE };
 extern const solver_value solver_values[SOLVER_NVALUE];
+/* The field of o that v sets (an int or a real, v->integer says which). */
+static inline void *solver_value_field(solver_opts *o, const solver_value *v) { return (char *)o + v->field; }
+static inline const void *solver_value_cfield(const solver_opts *o, const solver_value *v)
+{
+  return (const char *)o + v->field;
+}
 
 typedef struct {
   int nset;       /* index into model.nsets */
