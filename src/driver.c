@@ -20,7 +20,7 @@
 static const char *inc_reason[] = {"converged", "Newton did not converge", "an element inverted",
                                    "NaN or Inf in the residual", "the AMG preconditioner failed",
                                    "the local error estimate asks for an increment below the minimum",
-                                   "an absurd state (run_ctx.absurd_why says which)"};
+                                   "an absurd state"};   /* INC_ABSURD: rc->absurd_why says which */
 
 solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o)
 {
@@ -582,7 +582,7 @@ static int increment_failed(run_ctx *rc, const step_run *sr, solver_summary *sum
   sum->failed_step = sr->s;
   snprintf(sum->reason, sizeof sum->reason,
            "step %d at t=%.6g: %s after %d cut-backs (increment %.3g); last converged state %s%s",
-           sr->s + 1, sr->time_total + sr->t, r == INC_ABSURD ? rc->absurd_why : inc_reason[r], sr->cut, sr->h,
+           sr->s + 1, sr->time_total + sr->t, r == INC_ABSURD && rc->absurd_why[0] ? rc->absurd_why : inc_reason[r], sr->cut, sr->h,
            e2 ? "could not be written" : "written to ",
            e2 ? "" : where);
   return ps_error(PS_ENUMERIC, "%s", sum->reason);
@@ -754,7 +754,7 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->inject_inc = env()->inject_inc;
   int need_two = 0;
   int err = run_spaces(rc, &need_two);
-  if (err) { absurd_free(rc); ebe_destroy(&rc->e); return err; }
+  if (err) { run_free(rc); return err; }   /* the spaces made before the failing one, too */
   run_vectors(rc, need_two);
   err = run_outputs_open(rc);
   if (!err) {

@@ -27,7 +27,7 @@ typedef struct {
   double final_residual;    /* relative residual of the last converged increment */
   double elem_evals;        /* element evaluations (for the figure of merit) */
   int failed_step;          /* deck step index of a numerical failure, -1 none */
-  char reason[256];
+  char reason[1536];        /* the failure: the step, time, reason, cut-backs and the checkpoint path (up to 1200) */
 } solver_summary;
 
 /* The solver options step s runs with: the deck's (model_solver_opts) under the command

@@ -2,7 +2,8 @@
 #  - the airbag at dt = 1000 s (one increment): the predictor is ~1e6 m away, so the reference
 #    force is huge and a residual 1e-3 below NEWTON TOL of it once let Newton accept u3 = 3e6 m
 #    with a last correction half the increment; now the correction must be small too: the run
-#    ends with exit 2 and a reason, and its history holds no row;
+#    ends with exit 2 and a reason, and its history holds no row; into a 600-character --out the
+#    reason still ends with the whole checkpoint path;
 #  - a free 1 kg mass 1 m from a fixed node, pushed by a constant force F: the displacement is
 #    F t^2 / 2 exactly (Newmark is exact under a constant acceleration), within the limit of
 #    1000 times the model's size from the mean displacement (F = 1e3 N: 500 m, spread 250 m)
@@ -21,6 +22,14 @@
 grep -q "step 1 at t=0: .* after .* cut-backs" "$T/a.err" || fail "dt = 1000 s: reason: $(cat "$T/a.err")"
 awk -F, 'NR > 1 && $1 > 0 { print "row past t = 0: " $0; exit 1 }' "$T/a/history-CENTER.csv" ||
   fail "dt = 1000 s: a row was written"
+# the same failure into a 600-character output directory: the reason ends with the whole
+# checkpoint path (a 256-byte reason once cut it off)
+long=$T/$(printf 'd%.0s' $(seq 1 200))/$(printf 'e%.0s' $(seq 1 200))/$(printf 'f%.0s' $(seq 1 200))
+"$PARASOL" run "$T/a.inp" --quiet --out "$long" 2> "$T/long.err"; rc=$?
+[ "$rc" = 2 ] || fail "long --out: exit $rc (want 2)"
+grep -qF "last converged state written to $long/checkpoint-00000000.bin" "$T/long.err" ||
+  fail "long --out: the reason lost the checkpoint path: $(tail -c 200 "$T/long.err")"
+[ -s "$long/checkpoint-00000000.bin" ] || fail "long --out: no checkpoint"
 mass_deck() {
   printf '*NODE, NSET=ALL\n1, 0, 0, 0\n2, 1, 0, 0\n*NSET, NSET=FREE\n2\n'
   printf '*ELEMENT, TYPE=MASS, ELSET=BODY\n1, 2\n*MASS, ELSET=BODY\n1.0\n*BOUNDARY\n1, 1, 3\n'
