@@ -69,47 +69,81 @@ static void write_damping(FILE *out, const double *v)
   fputc('\n', out);
 }
 
-static int g12_write(const double *v, FILE *out)
+/* The canopy grid, the counts and the derived loads, shared by the deck's sections. */
+typedef struct {
+  int G, nc, nr, nl, hold;
+  double R, rv, Ll, drag, air, h;
+  gidx C, K;            /* canopy grid: C around, K+1 radial */
+  gidx ncan, nlin, conf;
+  gidx nmem, nrad, nskirt, nline, ncab;
+} g12_geom;
+
+/* Canopy grid node at column c (around, taken modulo C) and ring k (vent = 0). */
+static gidx g12_canopy_node(const g12_geom *g, gidx c, gidx k) { return 1 + k * g->C + (c % g->C); }
+
+/* The options' consistency (vent inside the canopy, lines longer than its radius). */
+static int g12_check(const double *v)
 {
-  const int G = (int)v[G_GORES], nc = (int)v[G_ACROSS], nr = (int)v[G_RADIAL], nl = (int)v[G_LINESEG];
   const double R = v[G_RADIUS], rv = v[G_VENT], Ll = v[G_LINELEN];
-  char b[4][32];
+  char b[2][32];
   if (!(rv < R))
     return ps_error(PS_EUSAGE, "gen g12: --vent must be < --radius, got vent %s and radius %s",
                     scene_fmt(b[0], rv), scene_fmt(b[1], R));
   if (!(Ll > R))
     return ps_error(PS_EUSAGE, "gen g12: --line-length must be > --radius, got %s and %s",
                     scene_fmt(b[0], Ll), scene_fmt(b[1], R));
-  const int hold = (int)v[G_HOLD];
-  const double drag = isnan(v[G_DRAG]) ? (hold ? 0.05 : 1.0) : v[G_DRAG];
-  const double air = isnan(v[G_AIR]) ? (hold ? 8.5 : 0.0) : v[G_AIR];
-  const gidx C = (gidx)G * 2 * nc, K = 2 * (gidx)nr;  /* canopy grid: C around, K+1 radial */
-  const gidx ncan = C * (K + 1), nlin = (gidx)G * (nl - 1), conf = ncan + nlin + 1;
-  const gidx nmem = (gidx)G * nc * nr, nrad = (gidx)G * K, nskirt = C, nline = (gidx)G * nl;
-  const gidx ncab = nrad + nskirt + nline;
-  const double h = sqrt(Ll * Ll - R * R);
-  const double Wc = v[G_RHO] * v[G_THICK] * SCENE_PI * (R * R - rv * rv) * v[G_G];
+  return PS_OK;
+}
 
+/* The grid, counts, drag and air speed (the automatic ones by --hold) from the options. */
+static void g12_geom_init(const double *v, g12_geom *g)
+{
+  g->G = (int)v[G_GORES]; g->nc = (int)v[G_ACROSS]; g->nr = (int)v[G_RADIAL]; g->nl = (int)v[G_LINESEG];
+  g->R = v[G_RADIUS]; g->rv = v[G_VENT]; g->Ll = v[G_LINELEN];
+  g->hold = (int)v[G_HOLD];
+  g->drag = isnan(v[G_DRAG]) ? (g->hold ? 0.05 : 1.0) : v[G_DRAG];
+  g->air = isnan(v[G_AIR]) ? (g->hold ? 8.5 : 0.0) : v[G_AIR];
+  g->C = (gidx)g->G * 2 * g->nc; g->K = 2 * (gidx)g->nr;
+  g->ncan = g->C * (g->K + 1); g->nlin = (gidx)g->G * (g->nl - 1); g->conf = g->ncan + g->nlin + 1;
+  g->nmem = (gidx)g->G * g->nc * g->nr; g->nrad = (gidx)g->G * g->K; g->nskirt = g->C;
+  g->nline = (gidx)g->G * g->nl;
+  g->ncab = g->nrad + g->nskirt + g->nline;
+  g->h = sqrt(g->Ll * g->Ll - g->R * g->R);
+}
+
+/* *HEADING and the comment lines: counts, set-up, steady state, weights. */
+static void g12_write_heading(FILE *out, const double *v, const g12_geom *g)
+{
+  char b[2][32];
+  const double R = g->R, rv = g->rv;
+  const double Wc = v[G_RHO] * v[G_THICK] * SCENE_PI * (R * R - rv * rv) * v[G_G];
   fprintf(out, "*HEADING\nparasol gen g12: G12-like round parachute, %d gores, canopy radius %s m, lines %s m\n",
-          G, scene_fmt(b[0], R), scene_fmt(b[1], Ll));
+          g->G, scene_fmt(b[0], R), scene_fmt(b[1], g->Ll));
   fprintf(out, "** counts: %lld M3D9 membranes, %lld T3D2 cables (%lld radial, %lld skirt, %lld line), 9 MASS,\n"
                "** %lld nodes, %lld equations (study: 2182 M3D9, 3037 T3D2, 9 MASS, 9633 nodes, 28899 equations)\n",
-          (long long)nmem, (long long)ncab, (long long)nrad, (long long)nskirt, (long long)nline,
-          (long long)conf, 3 * (long long)conf);
+          (long long)g->nmem, (long long)g->ncab, (long long)g->nrad, (long long)g->nskirt, (long long)g->nline,
+          (long long)g->conf, 3 * (long long)g->conf);
   fprintf(out, "** Deck order: membranes, cables, masses. Canopy flat at z = %s m, confluence at the origin;\n"
                "** canopy normals -z, so the positive pressure pushes it up (+z). Gravity along -z.\n",
-          scene_fmt(b[0], h));
-  if (hold)
+          scene_fmt(b[0], g->h));
+  if (g->hold)
     fprintf(out, "** Wind tunnel: confluence held, air moving +z at %s m/s past the lines (drag c = %s N s/m^2).\n"
                  "** Steady state: inflated canopy at rest on taut lines; the confluence reaction balances\n"
                  "** the pressure resultant + line drag - weight (payload mass sits on the held node).\n",
-            scene_fmt(b[0], air), scene_fmt(b[1], drag));
+            scene_fmt(b[0], g->air), scene_fmt(b[1], g->drag));
   else
     fprintf(out, "** Free descent in still air: line drag c = %s N s/m^2 stands in for the canopy drag; steady\n"
                  "** state is a descent at v = (W - F_p)/(c * %s m of line), F_p the pressure resultant.\n",
-            scene_fmt(b[0], drag), scene_fmt(b[1], G * Ll));
+            scene_fmt(b[0], g->drag), scene_fmt(b[1], g->G * g->Ll));
   fprintf(out, "** fabric weight %s N, payload %s N\n", scene_fmt(b[0], Wc), scene_fmt(b[1], v[G_PAYLOAD]));
+}
 
+/* *NODE: the flat canopy ring by ring from the vent, the line nodes gore by gore, the confluence. */
+static void g12_write_nodes(FILE *out, const g12_geom *g)
+{
+  const int G = g->G, nl = g->nl;
+  const gidx C = g->C, K = g->K;
+  const double R = g->R, rv = g->rv, h = g->h;
   fprintf(out, "*NODE, NSET=ALL\n");
   for (gidx k = 0; k <= K; k++) {
     double r = k == K ? R : rv + (R - rv) * (double)k / (double)K;
@@ -118,60 +152,77 @@ static int g12_write(const double *v, FILE *out)
       scene_write_node(out, 1 + k * C + c, r * cos(th), r * sin(th), h);
     }
   }
-  for (int g = 0; g < G; g++) {
-    double th = 2 * SCENE_PI * g / G, x = R * cos(th), y = R * sin(th);
+  for (int gi = 0; gi < G; gi++) {
+    double th = 2 * SCENE_PI * gi / G, x = R * cos(th), y = R * sin(th);
     for (int s = 1; s < nl; s++) {
       double f = 1 - (double)s / nl;
-      scene_write_node(out, ncan + (gidx)g * (nl - 1) + s, f * x, f * y, f * h);
+      scene_write_node(out, g->ncan + (gidx)gi * (nl - 1) + s, f * x, f * y, f * h);
     }
   }
-  scene_write_node(out, conf, 0, 0, 0);
+  scene_write_node(out, g->conf, 0, 0, 0);
+}
 
+/* *ELEMENT: canopy M3D9, radial cords, skirt band, lines (T3D2), payload MASS, in deck order. */
+static void g12_write_elements(FILE *out, const g12_geom *g)
+{
+  const int G = g->G, nc = g->nc, nl = g->nl;
+  const gidx C = g->C, K = g->K;
   gidx eid = 0;
   fprintf(out, "*ELEMENT, TYPE=M3D9, ELSET=CANOPY\n");
   for (gidx k = 0; k < K; k += 2)
     for (gidx c = 0; c < C; c += 2) {
-#define GN(cc, kk) (1 + (kk) * C + ((cc) % C))
-      gidx e[9] = {GN(c, k), GN(c + 2, k), GN(c + 2, k + 2), GN(c, k + 2), GN(c + 1, k),
-                   GN(c + 2, k + 1), GN(c + 1, k + 2), GN(c, k + 1), GN(c + 1, k + 1)};
+      gidx e[9] = {g12_canopy_node(g, c, k), g12_canopy_node(g, c + 2, k), g12_canopy_node(g, c + 2, k + 2),
+                   g12_canopy_node(g, c, k + 2), g12_canopy_node(g, c + 1, k), g12_canopy_node(g, c + 2, k + 1),
+                   g12_canopy_node(g, c + 1, k + 2), g12_canopy_node(g, c, k + 1), g12_canopy_node(g, c + 1, k + 1)};
       scene_write_elem(out, ++eid, e, 9);
     }
   fprintf(out, "*ELEMENT, TYPE=T3D2, ELSET=RADIALS\n");
-  for (int g = 0; g < G; g++)
+  for (int gi = 0; gi < G; gi++)
     for (gidx k = 0; k < K; k++) {
-      gidx e[2] = {GN((gidx)g * 2 * nc, k), GN((gidx)g * 2 * nc, k + 1)};
+      gidx e[2] = {g12_canopy_node(g, (gidx)gi * 2 * nc, k), g12_canopy_node(g, (gidx)gi * 2 * nc, k + 1)};
       scene_write_elem(out, ++eid, e, 2);
     }
   fprintf(out, "*ELEMENT, TYPE=T3D2, ELSET=SKIRT\n");
   for (gidx c = 0; c < C; c++) {
-    gidx e[2] = {GN(c, K), GN(c + 1, K)};
+    gidx e[2] = {g12_canopy_node(g, c, K), g12_canopy_node(g, c + 1, K)};
     scene_write_elem(out, ++eid, e, 2);
   }
   fprintf(out, "*ELEMENT, TYPE=T3D2, ELSET=LINES\n");
-  for (int g = 0; g < G; g++) {
-    gidx prev = GN((gidx)g * 2 * nc, K);
+  for (int gi = 0; gi < G; gi++) {
+    gidx prev = g12_canopy_node(g, (gidx)gi * 2 * nc, K);
     for (int s = 1; s <= nl; s++) {
-      gidx next = s == nl ? conf : ncan + (gidx)g * (nl - 1) + s;
+      gidx next = s == nl ? g->conf : g->ncan + (gidx)gi * (nl - 1) + s;
       gidx e[2] = {prev, next};
       scene_write_elem(out, ++eid, e, 2);
       prev = next;
     }
   }
-#undef GN
   fprintf(out, "*ELEMENT, TYPE=MASS, ELSET=PAYLOAD\n");
-  for (int i = 0; i < 9; i++) fprintf(out, "%lld, %lld\n", (long long)++eid, (long long)conf);
+  for (int i = 0; i < 9; i++) fprintf(out, "%lld, %lld\n", (long long)++eid, (long long)g->conf);
+}
 
+/* *NSET: confluence, monitor, seam ends, skirt and vent edges. */
+static void g12_write_nsets(FILE *out, const g12_geom *g)
+{
+  const int G = g->G, nc = g->nc;
+  const gidx C = g->C, K = g->K, conf = g->conf;
   fprintf(out, "*NSET, NSET=CONFLUENCE\n%lld\n", (long long)conf);
   fprintf(out, "*NSET, NSET=MONITOR\n1, %lld, %lld\n", (long long)(1 + K * C), (long long)conf);
   /* the seam ends at the skirt and at the vent: skirt radius (axisymmetry) and apex height */
   fprintf(out, "*NSET, NSET=SEAMS\n");
-  for (int g = 0; g < G; g++) fprintf(out, "%lld%s", (long long)(1 + K * C + (gidx)g * 2 * nc), (g + 1) % 16 == 0 || g + 1 == G ? "\n" : ", ");
+  for (int gi = 0; gi < G; gi++) fprintf(out, "%lld%s", (long long)(1 + K * C + (gidx)gi * 2 * nc), (gi + 1) % 16 == 0 || gi + 1 == G ? "\n" : ", ");
   fprintf(out, "*NSET, NSET=VENT\n");
-  for (int g = 0; g < G; g++) fprintf(out, "%lld%s", (long long)(1 + (gidx)g * 2 * nc), (g + 1) % 16 == 0 || g + 1 == G ? "\n" : ", ");
+  for (int gi = 0; gi < G; gi++) fprintf(out, "%lld%s", (long long)(1 + (gidx)gi * 2 * nc), (gi + 1) % 16 == 0 || gi + 1 == G ? "\n" : ", ");
   /* the whole skirt and vent edges, in order around: the pressure's resultant is p times the
    * vector area they enclose (experiments/opening) */
   scene_write_generate(out, "NSET", "RIM", 1 + K * C, (K + 1) * C, 1);
   scene_write_generate(out, "NSET", "HOLE", 1, C, 1);
+}
+
+/* Materials, sections, the payload's mass, the held confluence and the pressure ramp. */
+static void g12_write_model_data(FILE *out, const double *v, const g12_geom *g)
+{
+  char b[3][32];
   fprintf(out, "*MATERIAL, NAME=FABRIC\n*ELASTIC\n%s, %s\n*DENSITY\n%s\n", scene_fmt(b[0], v[G_E]),
           scene_fmt(b[1], v[G_NU]), scene_fmt(b[2], v[G_RHO]));
   write_damping(out, v);
@@ -186,13 +237,19 @@ static int g12_write(const double *v, FILE *out)
     fprintf(out, "*SOLID SECTION, ELSET=%s, MATERIAL=CORD\n%s\n", cab[i], scene_fmt(b[0], v[G_AREA]));
   double mass = v[G_PAYLOAD] / v[G_G];
   fprintf(out, "*MASS, ELSET=PAYLOAD\n%s\n", scene_fmt(b[0], mass / 9));
-  if (hold) fprintf(out, "*BOUNDARY\nCONFLUENCE, 1, 3\n");
+  if (g->hold) fprintf(out, "*BOUNDARY\nCONFLUENCE, 1, 3\n");
   const double T = v[G_STEPS] * v[G_DT];
   if (v[G_RAMP] > 0) {
     fprintf(out, "*AMPLITUDE, NAME=RAMP\n0, 0, %s, 1", scene_fmt(b[0], v[G_RAMP]));
     if (T > v[G_RAMP]) fprintf(out, ", %s, 1", scene_fmt(b[1], T));
     fputc('\n', out);
   }
+}
+
+/* *STEP: the increments, pressure, gravity, line drag, output and histories. */
+static void g12_write_step(FILE *out, const double *v, const g12_geom *g)
+{
+  char b[2][32];
   fprintf(out, "*STEP, NLGEOM\n");
   scene_write_dynamic(out, v[G_ALPHA], v[G_DT], v[G_STEPS], (int)v[G_AUTO], v[G_ERRTOL], v[G_DTMIN], v[G_DTMAX]);
   fprintf(out, "*DLOAD%s\nCANOPY, P, %s\n", v[G_RAMP] > 0 ? ", AMPLITUDE=RAMP" : "",
@@ -202,8 +259,8 @@ static int g12_write(const double *v, FILE *out)
     const char *all[5] = {"CANOPY", "RADIALS", "SKIRT", "LINES", "PAYLOAD"};
     for (int i = 0; i < 5; i++) fprintf(out, "%s, GRAV, %s, 0, 0, -1\n", all[i], scene_fmt(b[0], v[G_G]));
   }
-  if (drag > 0)
-    fprintf(out, "*DLOAD\nLINES, DRAG, %s, 0, 0, %s\n", scene_fmt(b[0], drag), scene_fmt(b[1], air));
+  if (g->drag > 0)
+    fprintf(out, "*DLOAD\nLINES, DRAG, %s, 0, 0, %s\n", scene_fmt(b[0], g->drag), scene_fmt(b[1], g->air));
   if (v[G_OUTFREQ] > 0 && v[G_AUTO]) fprintf(out, "*OUTPUT, TIME INTERVAL=%.15g\n", v[G_OUTFREQ] * v[G_DT]);
   else if (v[G_OUTFREQ] > 0) fprintf(out, "*OUTPUT, FREQUENCY=%d\n", (int)v[G_OUTFREQ]);
   if (v[G_PRINT] > 0) {
@@ -216,6 +273,19 @@ static int g12_write(const double *v, FILE *out)
     if (v[G_HOLD] > 0) fprintf(out, "*NODE PRINT, NSET=CONFLUENCE\nRF\n");
   }
   fprintf(out, "*END STEP\n");
+}
+
+static int g12_write(const double *v, FILE *out)
+{
+  CALL(g12_check(v));
+  g12_geom g;
+  g12_geom_init(v, &g);
+  g12_write_heading(out, v, &g);
+  g12_write_nodes(out, &g);
+  g12_write_elements(out, &g);
+  g12_write_nsets(out, &g);
+  g12_write_model_data(out, v, &g);
+  g12_write_step(out, v, &g);
   return PS_OK;
 }
 
