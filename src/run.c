@@ -196,127 +196,219 @@ static void print_header(const model *m, const run_args *a, const solver_opts *s
   fflush(stdout);
 }
 
+/* The SMPI build's limits: one thread per rank, no --bind, no AMG (no-op elsewhere). */
+static int check_build_limits(run_args *a)
+{
+#ifdef PARASOL_SMPI
+  /* SimGrid SMPI: the ranks are contexts of one host process, so one thread each, no
+   * binding (it would bind the simulator), no hypre (amg_none.c) */
+  if (a->threads > 1 || a->bind)
+    return ps_error(PS_EUSAGE, "this parasol is built for SimGrid SMPI (make smpi): one thread per rank, no --bind");
+  if (a->cli.precond == PRECOND_AMG)
+    return ps_error(PS_EUSAGE, "this parasol is built for SimGrid SMPI (make smpi), without hypre: no --precond amg "
+                               "(jacobi, bjacobi or twolevel)");
+  a->threads = 1;
+#else
+  (void)a;
+#endif
+  return PS_OK;
+}
+
+/* --timing-json's file can be written (rank 0 makes its directory and checks; all share
+ * the verdict), so that a long run does not end in a "cannot write". */
+static int check_timing_json(MPI_Comm comm, int rank, const run_args *a)
+{
+  if (!a->timing_json) return PS_OK;
+  int ok = rank == 0 ? make_parent_dirs(a->timing_json) == 0 && writable_path(a->timing_json) : 1;
+  MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
+  if (!ok) return ps_error(PS_EINPUT, "--timing-json %s: cannot be written (its directory cannot be made or is read-only, or the file is read-only)", a->timing_json);
+  return PS_OK;
+}
+
+/* The threads, the binding and the header's topology lines of this rank. */
+typedef struct {
+  int nthreads, bound;
+  char topoline[512], warn[512], bindnote[512];
+} run_env;
+
+/* Threads per rank (--threads, else the topology's default), bound with --bind, and the
+ * topology summary and oversubscription warning for the header; no topology: unbound. */
+static void setup_threads(MPI_Comm comm, const run_args *a, run_env *env)
+{
+  const int node_ranks = ranks_on_node(comm);
+  topo *tp = NULL;
+  if (topo_create(&tp, NULL) != PS_OK) tp = NULL;   /* no topology: carry on unbound */
+  env->nthreads = a->threads > 0 ? a->threads : (tp ? topo_default_threads(tp) : 1);
+  omp_set_num_threads(env->nthreads);
+  if (tp) {
+    if (a->bind) env->bound = topo_bind_threads(tp, env->nthreads, env->bindnote, sizeof env->bindnote) > 0;
+    topo_summary(tp, node_ranks, env->nthreads, env->bound, env->topoline, sizeof env->topoline);
+    topo_warning(tp, node_ranks, env->nthreads, env->warn, sizeof env->warn);
+    topo_destroy(&tp);
+  }
+}
+
+/* The balance weights: the defaults, or with --weights or --balance calibrated the file
+ * rank 0 reads, shared with every rank. */
+static int share_weights(MPI_Comm comm, int rank, const run_args *a, balance_weights *w)
+{
+  balance_weights_default(w);
+  if (a->weights || !strcmp(a->balance, "calibrated")) {
+    int st = rank == 0 ? balance_weights_read(a->weights, w) : PS_OK;
+    MPI_Bcast(&st, 1, MPI_INT, 0, comm);
+    if (st) return st;
+    MPI_Bcast(w, (int)sizeof *w, MPI_BYTE, 0, comm);
+  }
+  return PS_OK;
+}
+
+/* Rank 0 partitions the elements (part[nelem]) and assigns the node owners (owner[nnode]);
+ * the verdict and both arrays are shared. The caller frees them. */
+static int share_partition(MPI_Comm comm, int rank, int nranks, const model *m, const char *strategy,
+                           const balance_weights *w, int **part_out, int **owner_out)
+{
+  int st = PS_OK;
+  int *part = ps_malloc((size_t)(m->nelem + 1) * sizeof *part);
+  int *owner = ps_malloc((size_t)(m->nnode + 1) * sizeof *owner);
+  if (rank == 0) {
+    st = balance_partition(m, strategy, nranks, w, part);
+    if (!st) balance_node_owners(m, part, nranks, owner);
+  }
+  MPI_Bcast(&st, 1, MPI_INT, 0, comm);
+  if (st) { free(part); free(owner); return st; }
+  MPI_Bcast(part, (int)m->nelem, MPI_INT, 0, comm);
+  MPI_Bcast(owner, (int)m->nnode, MPI_INT, 0, comm);
+  *part_out = part;
+  *owner_out = owner;
+  return PS_OK;
+}
+
+/* This rank's share of the balance cost model (the report's predicted share), -1 when the
+ * model costs nothing. */
+static double predicted_share(const model *m, const balance_weights *w, const int *part, int rank)
+{
+  double cost_me = 0, cost_all = 0;
+  for (gidx e = 0; e < m->nelem; e++) {
+    double c = balance_elem_cost(m, w, e);
+    cost_all += c;
+    if (part[e] == rank) cost_me += c;
+  }
+  return cost_all > 0 ? cost_me / cost_all : -1;
+}
+
+/* Set-up: timing reset and PH_TOTAL started (left running), then under PH_SETUP the deck
+ * read and shared, the weights, the partition, and under PH_COMM_SETUP this rank's part. */
+static int setup_model(MPI_Comm comm, int rank, int nranks, const run_args *a, model *m, decomp **d,
+                       double *share)
+{
+  timing_reset();
+  timing_start(PH_TOTAL);
+  timing_start(PH_SETUP);
+  int st = read_and_share(comm, a->deck, m);
+  if (st) { timing_stop(PH_SETUP); timing_stop(PH_TOTAL); return st; }
+  if (m->nelem < nranks) {
+    st = ps_error(PS_EINPUT, "%s: cannot split %lld elements over %d ranks (use at most %lld ranks)", a->deck,
+                  (long long)m->nelem, nranks, (long long)m->nelem);
+    model_destroy(m);
+    return st;
+  }
+  balance_weights w;
+  st = share_weights(comm, rank, a, &w);
+  if (st) { model_destroy(m); return st; }
+  int *part = NULL, *owner = NULL;
+  st = share_partition(comm, rank, nranks, m, a->balance, &w, &part, &owner);
+  if (st) { model_destroy(m); return st; }
+  *share = predicted_share(m, &w, part, rank);
+  timing_stop(PH_SETUP);
+
+  timing_start(PH_COMM_SETUP);
+  *d = NULL;
+  st = decomp_create(comm, m, part, owner, d);
+  timing_stop(PH_COMM_SETUP);
+  free(part); free(owner);
+  if (st) { model_destroy(m); return st; }
+  return PS_OK;
+}
+
+/* The timing report's run parameters: ranks, threads, model size, first increment, the
+ * first step's solver choices (so0) that have a JSON key. */
+static void fill_timing_info(const model *m, const run_args *a, const run_env *env, const solver_opts *so0,
+                             int nranks, long long increments, double share, timing_info *ti)
+{
+  gidx cnt[ELEM_NTYPES];
+  model_type_counts(m, cnt);
+  *ti = (timing_info){nranks, env->nthreads, env->bound, a->balance, a->deck,
+                      (long long)m->nnode, (long long)m->nelem, 3 * (long long)m->nnode,
+                      {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4],
+                       (long long)cnt[5], (long long)cnt[6]},
+                      m->nstep ? m->steps[0].dt : 0, increments,
+                      share, 0, {{0}}};
+  for (int c = 0; c < SOLVER_NCHOICE && ti->nsolver < TIMING_MAX_SOLVER; c++)
+    if (solver_choices[c].json)
+      ti->solver[ti->nsolver++] = (timing_kv){solver_choices[c].json,
+                                              solver_choice_name(&solver_choices[c], solver_choice_get(so0, &solver_choices[c]))};
+}
+
+/* The run's closing lines: the verification and the figure of merit (rank 0 wall). */
+static void print_verification(const solver_summary *sum, int nranks)
+{
+  double tot = timing_wall(PH_TOTAL);
+  printf("verification: %lld increments, %lld Newton iterations, %lld GMRES iterations, %lld cut-backs, last relative residual %.3e\n",
+         sum->increments, sum->newton, sum->gmres, sum->cutbacks, sum->final_residual);
+  printf("figure of merit: %.4g element evaluations per second (rank 0 wall)\n",
+         tot > 0 ? sum->elem_evals * nranks / tot : 0.0);
+}
+
+/* The timing table and JSON and the closing lines, for a run that got as far as its first
+ * Newton iteration (st: the run's status); returns the report's status. */
+static int report_run(const model *m, const decomp *d, const run_args *a, const run_env *env,
+                      const solver_opts *so0, const solver_summary *sum, int st, int rank, int nranks,
+                      double share)
+{
+  timing_info ti;
+  fill_timing_info(m, a, env, so0, nranks, sum->increments, share, &ti);
+  timing_count(CNT_MESSAGES, (double)d->trace->messages);
+  timing_count(CNT_BYTES, (double)d->trace->bytes);
+  /* a run that failed before its first Newton iteration (a checkpoint that cannot be read)
+   * has nothing to report: no table, no JSON, just the error */
+  const int ran = !(st && sum->increments == 0 && sum->newton == 0);
+  int tr = ran ? timing_report(&ti, (rank == 0 && !a->quiet) ? stdout : NULL, a->timing_json) : 0;
+  if (ran && rank == 0 && !a->quiet) print_verification(sum, nranks);
+  return tr;
+}
+
 int run_command(int argc, char **argv)
 {
   MPI_Comm comm = MPI_COMM_WORLD;
   int rank = rank_of(), nranks;
   MPI_Comm_size(comm, &nranks);
   run_args a;
-  int st = parse_run(argc, argv, &a);
-  if (st) return st;
-#ifdef PARASOL_SMPI
-  /* SimGrid SMPI: the ranks are contexts of one host process, so one thread each, no
-   * binding (it would bind the simulator), no hypre (amg_none.c) */
-  if (a.threads > 1 || a.bind)
-    return ps_error(PS_EUSAGE, "this parasol is built for SimGrid SMPI (make smpi): one thread per rank, no --bind");
-  if (a.cli.precond == PRECOND_AMG)
-    return ps_error(PS_EUSAGE, "this parasol is built for SimGrid SMPI (make smpi), without hypre: no --precond amg "
-                               "(jacobi, bjacobi or twolevel)");
-  a.threads = 1;
-#endif
-  if (a.timing_json) {
-    int ok = rank == 0 ? make_parent_dirs(a.timing_json) == 0 && writable_path(a.timing_json) : 1;
-    MPI_Bcast(&ok, 1, MPI_INT, 0, comm);
-    if (!ok) return ps_error(PS_EINPUT, "--timing-json %s: cannot be written (its directory cannot be made or is read-only, or the file is read-only)", a.timing_json);
-  }
-  const int node_ranks = ranks_on_node(comm);
-  topo *tp = NULL;
-  if (topo_create(&tp, NULL) != PS_OK) tp = NULL;   /* no topology: carry on unbound */
-  int nthreads = a.threads > 0 ? a.threads : (tp ? topo_default_threads(tp) : 1);
-  omp_set_num_threads(nthreads);
-  char topoline[512] = "topology: unavailable", warn[512] = "", bindnote[512] = "";
-  int bound = 0;
-  if (tp) {
-    if (a.bind) bound = topo_bind_threads(tp, nthreads, bindnote, sizeof bindnote) > 0;
-    topo_summary(tp, node_ranks, nthreads, bound, topoline, sizeof topoline);
-    topo_warning(tp, node_ranks, nthreads, warn, sizeof warn);
-    topo_destroy(&tp);
-  }
+  CALL(parse_run(argc, argv, &a));
+  CALL(check_build_limits(&a));
+  CALL(check_timing_json(comm, rank, &a));
+  run_env env = {0, 0, "topology: unavailable", "", ""};
+  setup_threads(comm, &a, &env);
 
-  timing_reset();
-  timing_start(PH_TOTAL);
-  timing_start(PH_SETUP);
   model m;
-  st = read_and_share(comm, a.deck, &m);
-  if (st) { timing_stop(PH_SETUP); timing_stop(PH_TOTAL); return st; }
-  if (m.nelem < nranks) {
-    st = ps_error(PS_EINPUT, "%s: cannot split %lld elements over %d ranks (use at most %lld ranks)", a.deck,
-                  (long long)m.nelem, nranks, (long long)m.nelem);
-    model_destroy(&m);
-    return st;
-  }
-  balance_weights w;
-  balance_weights_default(&w);
-  if (a.weights || !strcmp(a.balance, "calibrated")) {
-    st = rank == 0 ? balance_weights_read(a.weights, &w) : PS_OK;
-    MPI_Bcast(&st, 1, MPI_INT, 0, comm);
-    if (st) { model_destroy(&m); return st; }
-    MPI_Bcast(&w, (int)sizeof w, MPI_BYTE, 0, comm);
-  }
-  int *part = ps_malloc((size_t)(m.nelem + 1) * sizeof *part);
-  int *owner = ps_malloc((size_t)(m.nnode + 1) * sizeof *owner);
-  if (rank == 0) {
-    st = balance_partition(&m, a.balance, nranks, &w, part);
-    if (!st) balance_node_owners(&m, part, nranks, owner);
-  }
-  MPI_Bcast(&st, 1, MPI_INT, 0, comm);
-  if (st) { free(part); free(owner); model_destroy(&m); return st; }
-  MPI_Bcast(part, (int)m.nelem, MPI_INT, 0, comm);
-  MPI_Bcast(owner, (int)m.nnode, MPI_INT, 0, comm);
-  double cost_me = 0, cost_all = 0;
-  for (gidx e = 0; e < m.nelem; e++) {
-    double c = balance_elem_cost(&m, &w, e);
-    cost_all += c;
-    if (part[e] == rank) cost_me += c;
-  }
-  timing_stop(PH_SETUP);
-
-  timing_start(PH_COMM_SETUP);
   decomp *d = NULL;
-  st = decomp_create(comm, &m, part, owner, &d);
-  timing_stop(PH_COMM_SETUP);
-  free(part); free(owner);
-  if (st) { model_destroy(&m); return st; }
+  double share = -1;
+  CALL(setup_model(comm, rank, nranks, &a, &m, &d, &share));
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.cli.precond,
                         a.checkpoint_every, a.restart, 10, a.cli.forcing, a.cli.product, a.cli.tangent, a.cli.mass};
   /* the first step's preconditioner, forcing and product, for the header and the timing report */
   const solver_opts so0 = solver_step_opts(&m, 0, &so);
-  if (rank == 0 && !a.quiet) print_header(&m, &a, &so0, nranks, nthreads, topoline, warn, bindnote);
+  if (rank == 0 && !a.quiet)
+    print_header(&m, &a, &so0, nranks, env.nthreads, env.topoline, env.warn, env.bindnote);
 
   solver_summary sum;
-  st = solver_run(comm, &m, d, &so, &sum);
+  int st = solver_run(comm, &m, d, &so, &sum);
   char failmsg[4096] = "";
   if (st) snprintf(failmsg, sizeof failmsg, "%s", ps_errmsg());
   timing_stop(PH_TOTAL);
 
-  gidx cnt[ELEM_NTYPES];
-  model_type_counts(&m, cnt);
-  timing_info ti = {nranks, nthreads, bound, a.balance, a.deck,
-                    (long long)m.nnode, (long long)m.nelem, 3 * (long long)m.nnode,
-                    {(long long)cnt[0], (long long)cnt[1], (long long)cnt[2], (long long)cnt[3], (long long)cnt[4],
-                     (long long)cnt[5], (long long)cnt[6]},
-                    m.nstep ? m.steps[0].dt : 0, sum.increments,
-                    cost_all > 0 ? cost_me / cost_all : -1, 0, {{0}}};
-  for (int c = 0; c < SOLVER_NCHOICE && ti.nsolver < TIMING_MAX_SOLVER; c++)
-    if (solver_choices[c].json)
-      ti.solver[ti.nsolver++] = (timing_kv){solver_choices[c].json,
-                                            solver_choice_name(&solver_choices[c], solver_choice_get(&so0, &solver_choices[c]))};
-  timing_count(CNT_MESSAGES, (double)d->trace->messages);
-  timing_count(CNT_BYTES, (double)d->trace->bytes);
-  /* a run that failed before its first Newton iteration (a checkpoint that cannot be read)
-   * has nothing to report: no table, no JSON, just the error */
-  const int ran = !(st && sum.increments == 0 && sum.newton == 0);
-  int tr = ran ? timing_report(&ti, (rank == 0 && !a.quiet) ? stdout : NULL, a.timing_json) : 0;
-  if (ran && rank == 0 && !a.quiet) {
-    double tot = timing_wall(PH_TOTAL);
-    printf("verification: %lld increments, %lld Newton iterations, %lld GMRES iterations, %lld cut-backs, last relative residual %.3e\n",
-           sum.increments, sum.newton, sum.gmres, sum.cutbacks, sum.final_residual);
-    printf("figure of merit: %.4g element evaluations per second (rank 0 wall)\n",
-           tot > 0 ? sum.elem_evals * nranks / tot : 0.0);
-  }
+  int tr = report_run(&m, d, &a, &env, &so0, &sum, st, rank, nranks, share);
   decomp_destroy(&d);
   model_destroy(&m);
   if (st) { ps_error(st, "%s", failmsg); return st; }
   return tr;
 }
-
