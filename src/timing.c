@@ -362,10 +362,9 @@ static double thread_imbalance(void)
   return sum > 0 ? mx / (sum / thr_n) : -1;
 }
 
-static void print_table(FILE *out, const timing_info *info, const reduced *R)
+/* the table's opening lines: what CPU and wall mean (simulated under SMPI), the column heads */
+static void print_table_head(FILE *out, const timing_info *info, int P)
 {
-  const int P = R->size;
-  const double tot_cpu = R->vsum[V_CPU + PH_TOTAL] / P, tot_wall = R->vsum[V_WALL + PH_TOTAL] / P;
   int threads = info && info->threads > 0 ? info->threads : 1;
 #ifdef PARASOL_SMPI
   fprintf(out, "\nTiming: %d rank%s x %d thread%s, SIMULATED by SimGrid SMPI: every time below is "
@@ -381,6 +380,12 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
 #endif
   fprintf(out, "%-38s %9s %10s %10s %10s %6s %6s %10s %10s %10s\n", "phase", "calls", "CPU min",
           "CPU avg", "CPU max", "imbal", "%Total", "wall min", "wall avg", "wall max");
+}
+
+/* one row per phase in tree order (nested phases that never ran left out) */
+static void print_phase_rows(FILE *out, const reduced *R, double tot_cpu)
+{
+  const int P = R->size;
   phase_id order[PH_COUNT];
   int n = tree_order(order);
   for (int k = 0; k < n; k++) {
@@ -395,6 +400,12 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
             avg > 0 ? R->vmax[V_CPU + p] / avg : 1.0, tot_cpu > 0 ? 100 * avg / tot_cpu : 0.0,
             R->vmin[V_WALL + p], R->vsum[V_WALL + p] / P, R->vmax[V_WALL + p]);
   }
+}
+
+/* the lines under the rows: the rows' sum against Total, MPI waits, memory, counts */
+static void print_table_totals(FILE *out, const reduced *R, double tot_cpu, double tot_wall)
+{
+  const int P = R->size;
   double rows_cpu = 0, rows_wall = 0;
   for (int p = 0; p < PH_TOTAL; p++) { rows_cpu += R->vsum[V_CPU + p] / P; rows_wall += R->vsum[V_WALL + p] / P; }
   fprintf(out, "GMRES time outside its sub-phases is Gram-Schmidt, vector updates and the small\n"
@@ -415,8 +426,36 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
   if (R->cnt[CNT_NEWTON] > 0)
     fprintf(out, "GMRES iterations per Newton iteration: mean %.1f, max %.0f\n",
             R->cnt[CNT_GMRES] / R->cnt[CNT_NEWTON], R->cnt[CNT_GMRES_MAX]);
+}
 
-  /* per rank: element phase, thread imbalance, measured vs predicted share */
+/* one rank's row: its CPU times, thread imbalance, measured and predicted share (g: its G_N values) */
+static void print_rank_row(FILE *out, int r, const double *g, int have_thr, int have_pred, double mat_sum)
+{
+  fprintf(out, "                  %5d %10.4f %10.4f %10.4f %10.4f", r, g[G_MAT], g[G_GMRES],
+          g[G_TOTAL], g[G_WAIT]);
+  if (have_thr) {
+    if (g[G_THR_IMB] >= 0) fprintf(out, " %9.3f", g[G_THR_IMB]);
+    else fprintf(out, " %9s", "-");
+  }
+  if (have_pred) {
+    double meas = mat_sum > 0 ? g[G_MAT] / mat_sum : 0;
+    fprintf(out, " %8.2f%%", 100 * meas);
+    if (g[G_PRED] > 0) {
+      double err = 100 * (meas - g[G_PRED]) / g[G_PRED];
+      fprintf(out, " %8.2f%% %+7.1f%%", 100 * g[G_PRED], err);
+    } else if (g[G_PRED] == 0) {
+      fprintf(out, " %8.2f%% %8s", 0.0, "-");
+    } else {
+      fprintf(out, " %9s %8s", "-", "-");
+    }
+  }
+  fputc('\n', out);
+}
+
+/* per rank: element phase, thread imbalance, measured vs predicted share */
+static void print_per_rank(FILE *out, const reduced *R)
+{
+  const int P = R->size;
   double mat_sum = 0;
   int have_thr = 0, have_pred = 0;
   for (int r = 0; r < P; r++) {
@@ -442,33 +481,24 @@ static void print_table(FILE *out, const timing_info *info, const reduced *R)
     }
   }
   for (int r = 0; r < P; r++) {
-    const double *g = R->g + r * G_N;
     if (P > TIMING_RANK_ROWS && r != 0 && r != rmin && r != rmax) continue;
-    fprintf(out, "                  %5d %10.4f %10.4f %10.4f %10.4f", r, g[G_MAT], g[G_GMRES],
-            g[G_TOTAL], g[G_WAIT]);
-    if (have_thr) {
-      if (g[G_THR_IMB] >= 0) fprintf(out, " %9.3f", g[G_THR_IMB]);
-      else fprintf(out, " %9s", "-");
-    }
-    if (have_pred) {
-      double meas = mat_sum > 0 ? g[G_MAT] / mat_sum : 0;
-      fprintf(out, " %8.2f%%", 100 * meas);
-      if (g[G_PRED] > 0) {
-        double err = 100 * (meas - g[G_PRED]) / g[G_PRED];
-        fprintf(out, " %8.2f%% %+7.1f%%", 100 * g[G_PRED], err);
-      } else if (g[G_PRED] == 0) {
-        fprintf(out, " %8.2f%% %8s", 0.0, "-");
-      } else {
-        fprintf(out, " %9s %8s", "-", "-");
-      }
-    }
-    fputc('\n', out);
+    print_rank_row(out, r, R->g + r * G_N, have_thr, have_pred, mat_sum);
   }
   if (P > TIMING_RANK_ROWS)
     fprintf(out, "(%d ranks: rank 0 and the ranks with the least and most Matrices CPU shown; all in the JSON)\n", P);
   if (have_thr) fprintf(out, "thr imbal = max/avg of per-thread CPU in the element phase.\n");
   if (have_pred)
     fprintf(out, "measured = rank's share of Matrices CPU; predicted = balance cost model; worst |error| %.1f%%\n", worst);
+}
+
+static void print_table(FILE *out, const timing_info *info, const reduced *R)
+{
+  const int P = R->size;
+  const double tot_cpu = R->vsum[V_CPU + PH_TOTAL] / P, tot_wall = R->vsum[V_WALL + PH_TOTAL] / P;
+  print_table_head(out, info, P);
+  print_phase_rows(out, R, tot_cpu);
+  print_table_totals(out, R, tot_cpu, tot_wall);
+  print_per_rank(out, R);
 }
 
 static void json_str(FILE *f, const char *s)
@@ -507,11 +537,36 @@ static void json_cmdline(FILE *f)
   fputc(']', f);
 }
 
-static int write_json(const char *path, const timing_info *info, const reduced *R)
+/* distinct host names among the ranks' (rank 0's gathered list) */
+static int count_hosts(const reduced *R)
 {
-  FILE *f = fopen(path, "w");
-  if (!f) return ps_error(PS_EINPUT, "cannot write timing JSON '%s': %s", path, strerror(errno));
-  const int P = R->size;
+  int nhost = 0;
+  for (int r = 0; r < R->size; r++) {
+    int seen = 0;
+    for (int q = 0; q < r && !seen; q++)
+      seen = !strcmp(R->hosts + (size_t)r * TIMING_HOST_MAX, R->hosts + (size_t)q * TIMING_HOST_MAX);
+    nhost += !seen;
+  }
+  return nhost;
+}
+
+/* "mpi": the library's version string (trailing newlines and blanks cut) and the standard */
+static void json_mpi(FILE *f)
+{
+  char lib[MPI_MAX_LIBRARY_VERSION_STRING + 1] = "";
+  int liblen = 0, vmaj = 0, vmin = 0;
+  MPI_Get_library_version(lib, &liblen);
+  lib[liblen < 0 ? 0 : liblen > MPI_MAX_LIBRARY_VERSION_STRING ? MPI_MAX_LIBRARY_VERSION_STRING : liblen] = '\0';
+  for (size_t k = strlen(lib); k > 0 && (lib[k - 1] == '\n' || lib[k - 1] == ' ' || lib[k - 1] == '\0'); k--) lib[k - 1] = '\0';
+  MPI_Get_version(&vmaj, &vmin);
+  fputs(",\n  \"mpi\": {\"library\": ", f);
+  json_str(f, lib);
+  fprintf(f, ", \"standard\": \"%d.%d\"}", vmaj, vmin);
+}
+
+/* the run record: schema, version, commit, date, hosts, command line, MPI, memory, load, cores */
+static void json_record(FILE *f, const reduced *R)
+{
   fprintf(f, "{\n  \"schema_version\": %d,\n  \"parasol\": ", TIMING_SCHEMA_VERSION);
   json_str(f, PARASOL_VERSION);
   fputs(",\n  \"commit\": ", f);
@@ -523,24 +578,9 @@ static int write_json(const char *path, const timing_info *info, const reduced *
   json_str(f, date[0] ? date : NULL);
   fputs(",\n  \"host\": ", f);
   json_str(f, R->hosts[0] ? R->hosts : NULL);
-  int nhost = 0;
-  for (int r = 0; r < P; r++) {
-    int seen = 0;
-    for (int q = 0; q < r && !seen; q++)
-      seen = !strcmp(R->hosts + (size_t)r * TIMING_HOST_MAX, R->hosts + (size_t)q * TIMING_HOST_MAX);
-    nhost += !seen;
-  }
-  fprintf(f, ",\n  \"hosts\": %d,\n  \"command_line\": ", nhost);
+  fprintf(f, ",\n  \"hosts\": %d,\n  \"command_line\": ", count_hosts(R));
   json_cmdline(f);
-  char lib[MPI_MAX_LIBRARY_VERSION_STRING + 1] = "";
-  int liblen = 0, vmaj = 0, vmin = 0;
-  MPI_Get_library_version(lib, &liblen);
-  lib[liblen < 0 ? 0 : liblen > MPI_MAX_LIBRARY_VERSION_STRING ? MPI_MAX_LIBRARY_VERSION_STRING : liblen] = '\0';
-  for (size_t k = strlen(lib); k > 0 && (lib[k - 1] == '\n' || lib[k - 1] == ' ' || lib[k - 1] == '\0'); k--) lib[k - 1] = '\0';
-  MPI_Get_version(&vmaj, &vmin);
-  fputs(",\n  \"mpi\": {\"library\": ", f);
-  json_str(f, lib);
-  fprintf(f, ", \"standard\": \"%d.%d\"}", vmaj, vmin);
+  json_mpi(f);
   double rmn, ravg, rmx;
   gathered_stats(R, G_RSS, &rmn, &ravg, &rmx);
   fputs(",\n  \"peak_rss_bytes\": {\"min\": ", f);
@@ -557,11 +597,16 @@ static int write_json(const char *path, const timing_info *info, const reduced *
 #ifdef PARASOL_SMPI
   fputs(",\n  \"clock\": \"simulated (SimGrid SMPI): every time is simulated seconds; cpu = with the MPI waits carved out\"", f);
 #endif
+}
+
+/* the run's parameters: ranks, threads, binding, strategy, solver choices, deck, model, dt, steps */
+static void json_params(FILE *f, const timing_info *info, const reduced *R)
+{
   fputs(",\n  \"phase_calls\": ", f);
   json_str(f, "completed outermost start-stop pairs of the phase (a start while it runs is not a call), "
               "max over ranks");
   fprintf(f, ",\n  \"ranks\": %d,\n  \"threads\": %d,\n  \"bind\": %s,\n  \"strategy\": ",
-          P, info && info->threads > 0 ? info->threads : 1,
+          R->size, info && info->threads > 0 ? info->threads : 1,
           info && info->bind ? "true" : "false");
   json_str(f, info ? info->strategy : NULL);
   for (int k = 0; info && k < info->nsolver && k < TIMING_MAX_SOLVER; k++) {
@@ -577,7 +622,14 @@ static int write_json(const char *path, const timing_info *info, const reduced *
   for (int t = 0; t < ELEM_NTYPES; t++) fprintf(f, ", \"%s\": %lld", type_names[t], info ? info->elems_by_type[t] : 0);
   fputs("},\n  \"dt\": ", f);
   json_num(f, info ? info->dt : 0);
-  fprintf(f, ",\n  \"steps\": %lld,\n  \"phases\": [\n", info ? info->steps : (long long)R->cnt[CNT_STEPS]);
+  fprintf(f, ",\n  \"steps\": %lld", info ? info->steps : (long long)R->cnt[CNT_STEPS]);
+}
+
+/* "phases": calls, CPU and wall min/avg/max and the parent of each phase */
+static void json_phases(FILE *f, const reduced *R)
+{
+  const int P = R->size;
+  fputs(",\n  \"phases\": [\n", f);
   /* Table 2 rows in study order, then nested phases, Total last */
   phase_id order[PH_COUNT];
   int n = 0;
@@ -597,14 +649,27 @@ static int write_json(const char *path, const timing_info *info, const reduced *
     json_str(f, par == PH_COUNT ? NULL : names[par]);
     fprintf(f, "}%s\n", k + 1 < n ? "," : "");
   }
-  fputs("  ],\n  \"counts\": {", f);
+  fputs("  ]", f);
+}
+
+/* "counts": the counters (summed or max over ranks) and GMRES iterations per Newton iteration */
+static void json_counts(FILE *f, const reduced *R)
+{
+  fputs(",\n  \"counts\": {", f);
   for (int c = 0; c < CNT_COUNT; c++) {
     fprintf(f, "%s\"%s\": ", c ? ", " : "", count_json[c]);
     json_num(f, R->cnt[c]);
   }
   fputs(", \"gmres_per_newton_mean\": ", f);
   json_num(f, R->cnt[CNT_NEWTON] > 0 ? R->cnt[CNT_GMRES] / R->cnt[CNT_NEWTON] : 0.0);
-  fputs("},\n  \"per_rank\": [", f);
+  fputs("}", f);
+}
+
+/* "per_rank": each rank's CPU times, thread imbalance, measured and predicted share, memory */
+static void json_per_rank(FILE *f, const reduced *R)
+{
+  const int P = R->size;
+  fputs(",\n  \"per_rank\": [", f);
   double mat_sum = 0;
   for (int r = 0; r < P; r++) mat_sum += R->g[r * G_N + G_MAT];
   for (int r = 0; r < P; r++) {
@@ -623,7 +688,19 @@ static int write_json(const char *path, const timing_info *info, const reduced *
     if (g[G_RSS] >= 0) json_num(f, g[G_RSS]); else fputs("null", f);
     fputc('}', f);
   }
-  fputs("\n  ]\n}\n", f);
+  fputs("\n  ]", f);
+}
+
+static int write_json(const char *path, const timing_info *info, const reduced *R)
+{
+  FILE *f = fopen(path, "w");
+  if (!f) return ps_error(PS_EINPUT, "cannot write timing JSON '%s': %s", path, strerror(errno));
+  json_record(f, R);
+  json_params(f, info, R);
+  json_phases(f, R);
+  json_counts(f, R);
+  json_per_rank(f, R);
+  fputs("\n}\n", f);
   int bad = ferror(f);
   if (fclose(f) || bad) return ps_error(PS_EINPUT, "cannot write timing JSON '%s': write failed", path);
   return PS_OK;
