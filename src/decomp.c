@@ -35,15 +35,11 @@ static void block_fill_section(const model *m, elem_block *b)
   }
 }
 
-int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *owner, decomp **out)
+/* Local nodes: owned, then ghosts, each in ascending global order (d->g2l, gnode, X, nown,
+ * nloc); also counts the rank's elements. */
+static void local_nodes(decomp *d, const model *m, const int *part, const int *owner)
 {
-  decomp *d = ps_calloc(1, sizeof *d);
-  MPI_Comm_rank(comm, &d->rank);
-  MPI_Comm_size(comm, &d->nranks);
   const int me = d->rank;
-  d->nnode_global = m->nnode;
-
-  /* nodes: owned, then ghosts */
   gidx *g2l = ps_malloc((size_t)m->nnode * sizeof *g2l);
   for (gidx n = 0; n < m->nnode; n++) g2l[n] = -1;
   lidx nown = 0;
@@ -68,15 +64,13 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
       d->gnode[g2l[n]] = n;
       memcpy(d->X + 3 * g2l[n], m->X + 3 * n, 3 * sizeof(real));
     }
+}
 
-  /* blocks: one per (type, section) present on this rank */
-  int nsec = m->nsec;
-  lidx *cnt = ps_calloc((size_t)(ELEM_NTYPES * nsec + 1), sizeof *cnt);
-  for (gidx e = 0; e < m->nelem; e++)
-    if (part[e] == me) cnt[m->etype[e] * nsec + m->esec[e]]++;
-  int *bidx = ps_malloc((size_t)(ELEM_NTYPES * nsec + 1) * sizeof *bidx);
-  for (int k = 0; k < ELEM_NTYPES * nsec; k++) bidx[k] = cnt[k] ? d->nblock++ : -1;
-  d->blocks = ps_calloc((size_t)d->nblock + 1, sizeof *d->blocks);
+/* The blocks' arrays for cnt[k] elements of each present (type, section) key k (bidx[k]: its
+ * block), corner slots numbered block after block (d->nslot: all of them). */
+static void alloc_blocks(decomp *d, const model *m, const lidx *cnt, const int *bidx)
+{
+  const int nsec = m->nsec;
   lidx slot = 0;
   for (int k = 0; k < ELEM_NTYPES * nsec; k++) {
     if (bidx[k] < 0) continue;
@@ -93,6 +87,13 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
     block_fill_section(m, b);
   }
   d->nslot = slot;
+}
+
+/* The rank's elements into their blocks in deck order: global index, id, initial stress,
+ * local connectivity and reference coordinates. */
+static void fill_blocks(decomp *d, const model *m, const int *part, const int *bidx)
+{
+  const int me = d->rank, nsec = m->nsec;
   for (gidx e = 0; e < m->nelem; e++) {
     if (part[e] != me) continue;
     elem_block *b = &d->blocks[bidx[m->etype[e] * nsec + m->esec[e]]];
@@ -102,13 +103,31 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
     b->sigma0[i] = m->sigma0 ? m->sigma0[e] : 0.0;
     for (int a = 0; a < b->nnode; a++) {
       gidx n = m->eind[m->eptr[e] + a];
-      b->conn[(size_t)i * b->nnode + a] = (lidx)g2l[n];
+      b->conn[(size_t)i * b->nnode + a] = (lidx)d->g2l[n];
       memcpy(b->X + (size_t)i * b->ndof + 3 * a, m->X + 3 * n, 3 * sizeof(real));
     }
   }
-  free(cnt); free(bidx);
+}
 
-  /* gather list: node -> corner slots, ascending */
+/* blocks: one per (type, section) present on this rank, in type then section order */
+static void make_blocks(decomp *d, const model *m, const int *part)
+{
+  const int me = d->rank, nsec = m->nsec;
+  lidx *cnt = ps_calloc((size_t)(ELEM_NTYPES * nsec + 1), sizeof *cnt);
+  for (gidx e = 0; e < m->nelem; e++)
+    if (part[e] == me) cnt[m->etype[e] * nsec + m->esec[e]]++;
+  int *bidx = ps_malloc((size_t)(ELEM_NTYPES * nsec + 1) * sizeof *bidx);
+  for (int k = 0; k < ELEM_NTYPES * nsec; k++) bidx[k] = cnt[k] ? d->nblock++ : -1;
+  d->blocks = ps_calloc((size_t)d->nblock + 1, sizeof *d->blocks);
+  alloc_blocks(d, m, cnt, bidx);
+  fill_blocks(d, m, part, bidx);
+  free(cnt); free(bidx);
+}
+
+/* gather list: node -> corner slots, ascending (CSR d->slot_ptr, d->slot) */
+static void gather_list(decomp *d)
+{
+  const lidx nloc = d->nloc;
   d->slot_ptr = ps_calloc((size_t)nloc + 1, sizeof *d->slot_ptr);
   for (int bi = 0; bi < d->nblock; bi++) {
     const elem_block *b = &d->blocks[bi];
@@ -123,10 +142,15 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
     for (lidx k = 0; k < b->nelem * b->nnode; k++) d->slot[fill[b->conn[k]]++] = b->slot0 + k;
   }
   free(fill);
+}
 
-  /* trace inputs: owners of ghosts; other ranks touching each owned node */
-  int *ghost_owner = ps_malloc((size_t)(nloc - nown + 1) * sizeof *ghost_owner);
-  for (lidx g = nown; g < nloc; g++) ghost_owner[g - nown] = owner[d->gnode[g]];
+/* The other ranks touching each owned node, ascending and once each: CSR *optr_out[nown+1]
+ * into *oranks_out. */
+static void owned_node_ranks(const decomp *d, const model *m, const int *part, const int *owner,
+                             lidx **optr_out, int **oranks_out)
+{
+  const int me = d->rank;
+  const lidx nown = d->nown;
   size_t npair = 0, cap = 1024;
   node_rank *pairs = ps_malloc(cap * sizeof *pairs);
   for (gidx e = 0; e < m->nelem; e++) {
@@ -135,7 +159,7 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
       gidx n = m->eind[k];
       if (owner[n] != me) continue;
       if (npair == cap) { cap *= 2; pairs = ps_realloc(pairs, cap * sizeof *pairs); }
-      pairs[npair++] = (node_rank){(lidx)g2l[n], part[e]};
+      pairs[npair++] = (node_rank){(lidx)d->g2l[n], part[e]};
     }
   }
   qsort(pairs, npair, sizeof *pairs, cmp_node_rank);
@@ -149,8 +173,35 @@ int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *own
   }
   for (lidx n = 0; n < nown; n++) optr[n + 1] += optr[n];
   free(pairs);
+  *optr_out = optr;
+  *oranks_out = oranks;
+}
+
+/* the communication trace from the owners of the ghosts and the other ranks touching each
+ * owned node (collective) */
+static int make_trace(MPI_Comm comm, decomp *d, const model *m, const int *part, const int *owner)
+{
+  const lidx nown = d->nown, nloc = d->nloc;
+  int *ghost_owner = ps_malloc((size_t)(nloc - nown + 1) * sizeof *ghost_owner);
+  for (lidx g = nown; g < nloc; g++) ghost_owner[g - nown] = owner[d->gnode[g]];
+  lidx *optr;
+  int *oranks;
+  owned_node_ranks(d, m, part, owner, &optr, &oranks);
   int rc = comm_trace_create(comm, nown, nloc, d->gnode, ghost_owner, optr, oranks, 9, &d->trace);
   free(ghost_owner); free(optr); free(oranks);
+  return rc;
+}
+
+int decomp_create(MPI_Comm comm, const model *m, const int *part, const int *owner, decomp **out)
+{
+  decomp *d = ps_calloc(1, sizeof *d);
+  MPI_Comm_rank(comm, &d->rank);
+  MPI_Comm_size(comm, &d->nranks);
+  d->nnode_global = m->nnode;
+  local_nodes(d, m, part, owner);
+  make_blocks(d, m, part);
+  gather_list(d);
+  int rc = make_trace(comm, d, m, part, owner);
   if (rc) { decomp_destroy(&d); return rc; }
   *out = d;
   return PS_OK;
