@@ -235,6 +235,7 @@ typedef struct {
  * topology summary and oversubscription warning for the header; no topology: unbound. */
 static void setup_threads(MPI_Comm comm, const run_args *a, run_env *env)
 {
+  *env = (run_env){0, 0, "topology: unavailable", "", ""};
   const int node_ranks = ranks_on_node(comm);
   topo *tp = NULL;
   if (topo_create(&tp, NULL) != PS_OK) tp = NULL;   /* no topology: carry on unbound */
@@ -386,7 +387,7 @@ int run_command(int argc, char **argv)
   CALL(parse_run(argc, argv, &a));
   CALL(check_build_limits(&a));
   CALL(check_timing_json(comm, rank, &a));
-  run_env env = {0, 0, "topology: unavailable", "", ""};
+  run_env env;
   setup_threads(comm, &a, &env);
 
   model m;
