@@ -149,7 +149,7 @@ static void g12_write_nodes(FILE *out, const g12_geom *g)
     double r = k == K ? R : rv + (R - rv) * (double)k / (double)K;
     for (gidx c = 0; c < C; c++) {
       double th = 2 * SCENE_PI * (double)c / (double)C;
-      scene_write_node(out, 1 + k * C + c, r * cos(th), r * sin(th), h);
+      scene_write_node(out, g12_canopy_node(g, c, k), r * cos(th), r * sin(th), h);
     }
   }
   for (int gi = 0; gi < G; gi++) {
@@ -201,22 +201,29 @@ static void g12_write_elements(FILE *out, const g12_geom *g)
   for (int i = 0; i < 9; i++) fprintf(out, "%lld, %lld\n", (long long)++eid, (long long)g->conf);
 }
 
+/* *NSET NAME: the seam nodes (one per gore) of canopy ring k, 16 per line. */
+static void g12_write_seam_set(FILE *out, const g12_geom *g, const char *name, gidx k)
+{
+  fprintf(out, "*NSET, NSET=%s\n", name);
+  for (int gi = 0; gi < g->G; gi++)
+    fprintf(out, "%lld%s", (long long)g12_canopy_node(g, (gidx)gi * 2 * g->nc, k),
+            (gi + 1) % 16 == 0 || gi + 1 == g->G ? "\n" : ", ");
+}
+
 /* *NSET: confluence, monitor, seam ends, skirt and vent edges. */
 static void g12_write_nsets(FILE *out, const g12_geom *g)
 {
-  const int G = g->G, nc = g->nc;
   const gidx C = g->C, K = g->K, conf = g->conf;
   fprintf(out, "*NSET, NSET=CONFLUENCE\n%lld\n", (long long)conf);
-  fprintf(out, "*NSET, NSET=MONITOR\n1, %lld, %lld\n", (long long)(1 + K * C), (long long)conf);
+  fprintf(out, "*NSET, NSET=MONITOR\n%lld, %lld, %lld\n", (long long)g12_canopy_node(g, 0, 0),
+          (long long)g12_canopy_node(g, 0, K), (long long)conf);
   /* the seam ends at the skirt and at the vent: skirt radius (axisymmetry) and apex height */
-  fprintf(out, "*NSET, NSET=SEAMS\n");
-  for (int gi = 0; gi < G; gi++) fprintf(out, "%lld%s", (long long)(1 + K * C + (gidx)gi * 2 * nc), (gi + 1) % 16 == 0 || gi + 1 == G ? "\n" : ", ");
-  fprintf(out, "*NSET, NSET=VENT\n");
-  for (int gi = 0; gi < G; gi++) fprintf(out, "%lld%s", (long long)(1 + (gidx)gi * 2 * nc), (gi + 1) % 16 == 0 || gi + 1 == G ? "\n" : ", ");
+  g12_write_seam_set(out, g, "SEAMS", K);
+  g12_write_seam_set(out, g, "VENT", 0);
   /* the whole skirt and vent edges, in order around: the pressure's resultant is p times the
    * vector area they enclose (experiments/opening) */
-  scene_write_generate(out, "NSET", "RIM", 1 + K * C, (K + 1) * C, 1);
-  scene_write_generate(out, "NSET", "HOLE", 1, C, 1);
+  scene_write_generate(out, "NSET", "RIM", g12_canopy_node(g, 0, K), g12_canopy_node(g, C - 1, K), 1);
+  scene_write_generate(out, "NSET", "HOLE", g12_canopy_node(g, 0, 0), g12_canopy_node(g, C - 1, 0), 1);
 }
 
 /* Materials, sections, the payload's mass, the held confluence and the pressure ramp. */
