@@ -297,37 +297,43 @@ static double predicted_share(const model *m, const balance_weights *w, const in
   return cost_all > 0 ? cost_me / cost_all : -1;
 }
 
-/* Set-up: timing reset and PH_TOTAL started (left running), then under PH_SETUP the deck
- * read and shared, the weights, the partition, and under PH_COMM_SETUP this rank's part. */
+/* Under PH_SETUP: the deck read and shared, the weights, the partition (part, owner: the
+ * caller frees them) and this rank's predicted share. */
+static int setup_partition(MPI_Comm comm, int rank, int nranks, const run_args *a, model *m,
+                           int **part, int **owner, double *share)
+{
+  CALL(read_and_share(comm, a->deck, m));
+  int st = PS_OK;
+  balance_weights w;
+  if (m->nelem < nranks)
+    st = ps_error(PS_EINPUT, "%s: cannot split %lld elements over %d ranks (use at most %lld ranks)", a->deck,
+                  (long long)m->nelem, nranks, (long long)m->nelem);
+  if (!st) st = share_weights(comm, rank, a, &w);
+  if (!st) st = share_partition(comm, rank, nranks, m, a->balance, &w, part, owner);
+  if (st) { model_destroy(m); return st; }
+  *share = predicted_share(m, &w, *part, rank);
+  return PS_OK;
+}
+
+/* Set-up: timing reset and PH_TOTAL started (left running on success; a failure stops it),
+ * then under PH_SETUP the model and partition, and under PH_COMM_SETUP this rank's part. */
 static int setup_model(MPI_Comm comm, int rank, int nranks, const run_args *a, model *m, decomp **d,
                        double *share)
 {
   timing_reset();
   timing_start(PH_TOTAL);
   timing_start(PH_SETUP);
-  int st = read_and_share(comm, a->deck, m);
-  if (st) { timing_stop(PH_SETUP); timing_stop(PH_TOTAL); return st; }
-  if (m->nelem < nranks) {
-    st = ps_error(PS_EINPUT, "%s: cannot split %lld elements over %d ranks (use at most %lld ranks)", a->deck,
-                  (long long)m->nelem, nranks, (long long)m->nelem);
-    model_destroy(m);
-    return st;
-  }
-  balance_weights w;
-  st = share_weights(comm, rank, a, &w);
-  if (st) { model_destroy(m); return st; }
   int *part = NULL, *owner = NULL;
-  st = share_partition(comm, rank, nranks, m, a->balance, &w, &part, &owner);
-  if (st) { model_destroy(m); return st; }
-  *share = predicted_share(m, &w, part, rank);
+  int st = setup_partition(comm, rank, nranks, a, m, &part, &owner, share);
   timing_stop(PH_SETUP);
+  if (st) { timing_stop(PH_TOTAL); return st; }
 
   timing_start(PH_COMM_SETUP);
   *d = NULL;
   st = decomp_create(comm, m, part, owner, d);
   timing_stop(PH_COMM_SETUP);
   free(part); free(owner);
-  if (st) { model_destroy(m); return st; }
+  if (st) { timing_stop(PH_TOTAL); model_destroy(m); return st; }
   return PS_OK;
 }
 
