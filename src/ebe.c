@@ -82,28 +82,32 @@ int ebe_set_rate(ebe_ctx *e, int on)
   return any;
 }
 
-long ebe_state_changes(ebe_ctx *e, long counts[3])
+long ebe_state_diff(ebe_ctx *e, int slot, int update, long counts[3])
 {
   const decomp *d = e->d;
-  long ch = 0;
-  counts[0] = counts[1] = counts[2] = 0;
-  if (!e->snap) e->snap = ps_calloc((size_t)d->nblock + 1, sizeof(unsigned char *));
-  for (int bi = 0; bi < d->nblock && e->snap; bi++) {
+  long ch = 0, cn[3] = {0, 0, 0};
+  unsigned char ***sp = &e->snap[slot];
+  if (!*sp) *sp = ps_calloc((size_t)d->nblock + 1, sizeof(unsigned char *));
+  for (int bi = 0; bi < d->nblock && *sp; bi++) {
     const elem_block *b = &d->blocks[bi];
     size_t np = b->wstate ? (size_t)b->nelem * b->ngp : b->slack ? (size_t)b->nelem : 0;
     if (!np) continue;
-    if (!e->snap[bi]) e->snap[bi] = ps_calloc(np, 1);
-    if (!e->snap[bi]) continue;
+    if (!(*sp)[bi]) (*sp)[bi] = ps_calloc(np, 1);
+    unsigned char *snap = (*sp)[bi];
+    if (!snap) continue;
     for (size_t i = 0; i < np; i++) {
       unsigned char st = b->wstate ? b->wstate[i] : (unsigned char)(b->slack[i] != 0);
-      if (b->wstate) counts[st == WRINKLE_SLACK ? 1 : 0] += st != WRINKLE_TAUT;
-      else counts[2] += st;
-      ch += st != e->snap[bi][i];
-      e->snap[bi][i] = st;
+      if (b->wstate) cn[st == WRINKLE_SLACK ? 1 : 0] += st != WRINKLE_TAUT;
+      else cn[2] += st;
+      ch += st != snap[i];
+      if (update) snap[i] = st;
     }
   }
+  if (counts) for (int k = 0; k < 3; k++) counts[k] = cn[k];
   return ch;
 }
+
+long ebe_state_changes(ebe_ctx *e, long counts[3]) { return ebe_state_diff(e, EBE_SNAP_TRACE, 1, counts); }
 
 void ebe_set_capture(ebe_ctx *e, int what)
 {
@@ -158,10 +162,10 @@ void ebe_destroy(ebe_ctx **ep)
   free_loads(e);
   for (int bi = 0; bi < e->d->nblock; bi++) {
     free(e->fscale[bi]); free(e->geo[bi]);
-    if (e->snap) free(e->snap[bi]);
+    for (int k = 0; k < EBE_NSNAP; k++) if (e->snap[k]) free(e->snap[k][bi]);
     if (e->dmass) free(e->dmass[bi]);
   }
-  free(e->snap);
+  for (int k = 0; k < EBE_NSNAP; k++) free(e->snap[k]);
   free(e->fscale); free(e->geo); free(e->dmass); free(e->load_corner);
   free(e->pe); free(e->ce); free(e->cv); free(e->corner); free(e->corner9); free(e->thread_cpu);
   free(e->cell_out);

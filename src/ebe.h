@@ -11,6 +11,9 @@
 #include "vtk.h"
 
 /* Distributed element loads (pressure, drag) of the current step, per block. */
+/* State snapshots (ebe_state_diff): the trace's, and the states of the last pass with matrices. */
+enum { EBE_SNAP_TRACE = 0, EBE_SNAP_MATRICES = 1, EBE_NSNAP = 2 };
+
 typedef struct {
   int kind;               /* DLOAD_P or DLOAD_DRAG */
   int amp;                /* amplitude index or -1 */
@@ -38,7 +41,7 @@ typedef struct {
   struct lbsr_s *scatter; /* ebe_set_scatter: the pass sums K_e into this instead of storing it */
   real **dmass;           /* ebe_set_mass: per membrane/cable block, per element, the scalar
                            * nn x nn consistent mass minus its row sums (NULL: lumped only) */
-  unsigned char **snap;   /* ebe_state_changes: per block, the states at its last call */
+  unsigned char **snap[EBE_NSNAP];   /* per snapshot slot, per block: the states it last recorded */
   int rate;               /* ebe_set_rate: the passes add the sections' damping stress (BETA) */
   int consistent;         /* the passes with matrices add dmass (mass_ca + mass_cd d) */
   real mass_ca, mass_cd;
@@ -114,6 +117,10 @@ void ebe_gravity(ebe_ctx *e, const set *s, gidx nelem_global, real g, const real
  * slack) changed since the last call, with how many are now wrinkled, slack, and slack
  * cables (counts[0..2]); the first call counts against an all-taut start. */
 long ebe_state_changes(ebe_ctx *e, long counts[3]);
+/* The Gauss points (membranes with wrinkling) and tension-only cables of this rank whose
+ * state differs from snapshot slot's; update != 0 records the current states there.
+ * counts (may be NULL): wrinkled, slack membrane points, slack cables now. */
+long ebe_state_diff(ebe_ctx *e, int slot, int update, long counts[3]);
 /* on = 1 (dynamic steps): the force passes add the damping stress of sections with BETA > 0
  * from the velocities they are given (docs/THEORY.md); 0: elastic forces only. Returns whether
  * any local block has BETA > 0. */

@@ -62,7 +62,7 @@ static const char *usage_run =
   "  --precond NAME        jacobi|bjacobi|twolevel|amg (default: the deck's, else bjacobi)\n"
   "  --forcing NAME        ew|fixed GMRES tolerances (default: the deck's, else ew)\n"
   "  --product NAME        ebe|assembled GMRES operator (default: the deck's, else by --precond)\n"
-  "  --tangent NAME        fresh|kept Newton matrices (default: the deck's, else fresh)\n"
+  "  --tangent NAME        fresh|kept|auto Newton matrices (default: the deck's, else auto)\n"
   "  --mass NAME           lumped|consistent (default: the deck's, else lumped)\n"
   "  --checkpoint-every N  write a checkpoint every N increments\n"
   "  --restart FILE        resume from a checkpoint (same deck, --out and rank count)\n"

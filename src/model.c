@@ -128,7 +128,7 @@ static const char *const forcing_names[] = {"default", "fixed", "ew"};
 static const char *const predictor_names[] = {"default", "newmark", "taylor"};
 static const char *const product_names[] = {"default", "ebe", "assembled"};
 static const char *const glob_names[] = {"default", "lm", "backtrack"};
-static const char *const tangent_names[] = {"default", "fresh", "kept"};
+static const char *const tangent_names[] = {"default", "fresh", "kept", "auto"};
 static const char *const mass_names[] = {"default", "lumped", "consistent"};
 #define NNAMES(t) ((int)(sizeof t / sizeof t[0]))
 _Static_assert(NNAMES(precond_names) == PRECOND_TWOLEVEL + 1, "a name for every PRECOND_*");
@@ -136,12 +136,12 @@ _Static_assert(NNAMES(forcing_names) == FORCING_EW + 1, "a name for every FORCIN
 _Static_assert(NNAMES(predictor_names) == PREDICT_TAYLOR + 1, "a name for every PREDICT_*");
 _Static_assert(NNAMES(product_names) == PRODUCT_ASSEMBLED + 1, "a name for every PRODUCT_*");
 _Static_assert(NNAMES(glob_names) == GLOB_BACKTRACK + 1, "a name for every GLOB_*");
-_Static_assert(NNAMES(tangent_names) == TANGENT_KEPT + 1, "a name for every TANGENT_*");
+_Static_assert(NNAMES(tangent_names) == TANGENT_AUTO + 1, "a name for every TANGENT_*");
 _Static_assert(NNAMES(mass_names) == MASS_CONSISTENT + 1, "a name for every MASS_*");
 /* the run header's words for the values it shows in full */
 static const char *const forcing_shown[] = {"default", "fixed GMRES TOL", "Eisenstat-Walker"};
 static const char *const product_shown[] = {"default", "element by element", "assembled (local blocks)"};
-static const char *const tangent_shown[] = {"default", "fresh every iteration", "kept near convergence"};
+static const char *const tangent_shown[] = {"default", "fresh every iteration", "kept near convergence", "kept while the states hold"};
 
 #define CHOICE(param, option, names, deck_list, option_list, field, label, shown, json) \
   {param, option, names, NNAMES(names), deck_list, option_list, offsetof(solver_opts, field), label, shown, json}
@@ -154,7 +154,7 @@ const solver_choice solver_choices[SOLVER_NCHOICE] = {
   [SOLVER_PRODUCT] = CHOICE("PRODUCT", "--product", product_names, "EBE or ASSEMBLED", "ebe or assembled", product,
                             "product", product_shown, "product"),
   [SOLVER_GLOBALIZATION] = CHOICE("GLOBALIZATION", NULL, glob_names, "LM or BACKTRACK", NULL, globalization, NULL, NULL, NULL),
-  [SOLVER_TANGENT] = CHOICE("TANGENT", "--tangent", tangent_names, "FRESH or KEPT", "fresh or kept", tangent,
+  [SOLVER_TANGENT] = CHOICE("TANGENT", "--tangent", tangent_names, "FRESH, KEPT or AUTO", "fresh, kept or auto", tangent,
                             "matrices", tangent_shown, "tangent"),
   /* mass: the header says it on a line of its own, and only when it is consistent */
   [SOLVER_MASS] = CHOICE("MASS", "--mass", mass_names, "LUMPED or CONSISTENT", "lumped or consistent", mass, NULL, NULL, "mass"),
@@ -202,14 +202,15 @@ solver_opts model_solver_opts(const model *m, int s)
    * LM step control: no cut-back left on the airbag (3 with the halvings alone), 28.9 s
    * against 31.8 s on 2 ranks, 45.6 s against 80.0 s for its first 150 steps on 1 rank
    * (docs/THEORY.md).
-   * Fresh matrices at every Newton iteration: the kept ones (TANGENT=KEPT) make the airbag
-   * 7 % faster, but a correction from an older, possibly stiffer tangent (cables that went
-   * slack) weakens what the correction test measures, and G12's transient took more
-   * cut-backs with them on 1, 2 and 3 ranks (4/12/11 against 1/3/8, 40 steps — inside
-   * FRESH's own spread, 3 to 27 with NEWTON TOL 0.9e-6 to 1.1e-6): like EW, decks and runs
-   * ask for it (--tangent kept; the demo does; docs/THEORY.md). */
+   * Matrices kept while the states hold (TANGENT=AUTO): the kept ones (TANGENT=KEPT) make
+   * the airbag ~6 % faster (19.5 s against 20.7 s, medians of 5 alternating runs on 2 ranks,
+   * docs/EXPERIMENTS.md §9), but a correction from an older tangent of other states (cables
+   * that went slack) weakens what the correction test measures; AUTO keeps KEPT's cases only
+   * where no Gauss point or cable changed state since those matrices were formed, with the
+   * same speed on the airbag (549 kept solves against KEPT's 553). FRESH is one option away
+   * (docs/THEORY.md). */
   const solver_opts def = {0, 0, 0, 0, 0, PRECOND_BJACOBI, FORCING_EW, PREDICT_NEWMARK,
-                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_FRESH, MASS_LUMPED};
+                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_AUTO, MASS_LUMPED};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o = def;
   /* the numeric values (solver_values): the step's, else the model's, else the default; a

@@ -88,8 +88,11 @@ int product_resolve(int product, int precond);
  * the last one of the previous increment) where they are as good: when the residual is
  * already inside NEWTON TOL and only the correction test is left, and at the predictor of
  * an increment after one that took a single Newton solve (a settled structure) when its
- * residual is within TANGENT_KEPT_BAND tolerances. Same residual, same convergence test. */
-enum { TANGENT_DEFAULT = 0, TANGENT_FRESH, TANGENT_KEPT };
+ * residual is within TANGENT_KEPT_BAND tolerances; auto (the default), kept's two cases
+ * only where no Gauss point (taut, wrinkled, slack) and no tension-only cable on any rank
+ * has changed state since those matrices were formed, fresh otherwise. Same residual, same
+ * convergence test. */
+enum { TANGENT_DEFAULT = 0, TANGENT_FRESH, TANGENT_KEPT, TANGENT_AUTO };
 #define TANGENT_KEPT_BAND 10.0
 
 /* The mass matrix of membranes and cables in dynamic steps: lumped (row sums, diagonal per

@@ -76,7 +76,7 @@ enum { NEWTON_NEXT = -1, NEWTON_AGAIN = -2 };
 /* The state of one Newton solve across its iterations. */
 typedef struct {
   real tol, ctol;              /* NEWTON TOL; the correction test's tolerance */
-  int keep, settled;           /* TANGENT=KEPT; and the last increment took one Newton solve */
+  int keep, settled;           /* TANGENT=KEPT or AUTO; and the last increment took one Newton solve */
   real ref, dun, incn;         /* reference force; |du| of the last correction; |u1 - u0| */
   real prev_rel, step_frac;    /* the last relative residual; the backtracked fraction of du */
   int lazy;                    /* 1: this evaluation is forces only; 2: the same iterate again with its matrices */
@@ -103,10 +103,10 @@ static void newton_begin(run_ctx *rc, newton_state *ns, real t1, real ramp)
   /* the correction test's tolerance: NEWTON TOL, or in an automatic dynamic increment the
    * looser of it and NEWTON_CORRECTION_FRACTION x ERROR TOL (rc->corr_tol, set per step) */
   ns->ctol = fmax(ns->tol, rc->corr_tol);
-  /* TANGENT=KEPT: the last increment took one Newton solve (a settled structure, whose
+  /* TANGENT=KEPT, AUTO: the last increment took one Newton solve (a settled structure, whose
    * predictor is likely within a few tolerances): the predictor's residual comes first,
    * alone, and the last matrices may solve for its correction (below) */
-  ns->keep = rc->so.tangent == TANGENT_KEPT;
+  ns->keep = rc->so.tangent == TANGENT_KEPT || rc->so.tangent == TANGENT_AUTO;
   ns->settled = ns->keep && rc->kept_ok && rc->newton_its_inc == 1;
   rc->newton_its_inc = 0;
   rc->gmres_its_inc = 0;
@@ -223,12 +223,27 @@ static int newton_backtrack(run_ctx *rc, newton_state *ns, int k, real rn)
  * settled increment is within TANGENT_KEPT_BAND tolerances. Within the band but during
  * a transient (residual above tolerance after a solve) kept matrices stalled Newton on
  * the airbag (14 cut-backs with a band of 10 tol for every iteration): not used there
- * (docs/THEORY.md). */
-static int newton_use_kept(const run_ctx *rc, const newton_state *ns, int k, real rn)
+ * (docs/THEORY.md). TANGENT=AUTO: the same cases, and only where no Gauss point or cable
+ * on any rank has changed state since those matrices were formed (a cable gone slack makes
+ * the kept tangent stiffer than the current one, and the kept correction would understate
+ * the error the test is meant to see). Collective under AUTO (one Allreduce), decided on
+ * the same global values on every rank before it. */
+static int newton_use_kept(run_ctx *rc, const newton_state *ns, int k, real rn)
 {
   const real tol = ns->tol, ref = ns->ref;
-  return ns->lazy == 1 && ns->keep && rc->kept_ok &&
-         (rn <= tol * ref || (k == 0 && rn <= TANGENT_KEPT_BAND * tol * ref));
+  if (!(ns->lazy == 1 && ns->keep && rc->kept_ok &&
+        (rn <= tol * ref || (k == 0 && rn <= TANGENT_KEPT_BAND * tol * ref))))
+    return 0;
+  if (rc->so.tangent != TANGENT_AUTO) return 1;
+  timing_start(PH_CONVERGENCE);
+  int changed = ebe_state_diff(rc->e, EBE_SNAP_MATRICES, 0, NULL) > 0;
+  timing_start(PH_GMRES_REDUCE);
+  changed = comm_allreduce_int_max(rc->t, changed);
+  timing_stop(PH_GMRES_REDUCE);
+  timing_stop(PH_CONVERGENCE);
+  if (changed && rc->trace_newton && rc->rank == 0)
+    fprintf(stderr, "    matrices: fresh (a state changed since the last ones were formed)\n");
+  return !changed;
 }
 
 /* The matrix of the correction: the nodal diagonal (with the Levenberg-Marquardt weight),

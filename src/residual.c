@@ -50,6 +50,7 @@ int residual(run_ctx *rc, int want_K)
   timing_stop(PH_MAT_GATHER);
   timing_count(CNT_ELEM_EVALS, rc->d->nelem);
   if (want_K) timing_count(CNT_MATRIX_PASSES, 1);
+  if (want_K && rc->so.tangent == TANGENT_AUTO) ebe_state_diff(rc->e, EBE_SNAP_MATRICES, 1, NULL);
   if (rc->dynamic) {
     hht_residual(&rc->hp, rc->n, rc->F, rc->Pn, rc->M, rc->C, rc->a1, rc->v1, rc->v0, rc->Q0, rc->fixed, rc->G);
     if (rc->consistent) {   /* + dM a1 + dC ((1+alpha) v1 - alpha v0), dC = d dM per element */

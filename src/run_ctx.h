@@ -54,7 +54,7 @@ typedef struct {
   real eta_prev, res_prev;     /* Eisenstat-Walker state within one increment */
   real lm_mu;                  /* Levenberg-Marquardt weight on the inertia diagonal (GLOBALIZATION=LM) */
   int kept_ok;                 /* the stored element matrices, assembled blocks and preconditioner are those
-                                * of a solve of this increment or of the last accepted one (TANGENT=KEPT may
+                                * of a solve of this increment or of the last accepted one (TANGENT=KEPT, AUTO may
                                 * solve with them); 0 after a cut-back, a new step or a checkpoint */
   real disp_floor;             /* smallest displacement scale of the correction test (below) */
   real model_size;             /* reference bounding-box diagonal (absurd states, HHT_ABSURD) */

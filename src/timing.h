@@ -48,7 +48,7 @@ typedef enum {
   CNT_GMRES_MAX,       /* most GMRES iterations of one Newton solve (a maximum, not a sum) */
   CNT_COARSE_SETUPS,   /* two-level coarse space set-ups */
   CNT_DAMPED,          /* Newton solves with the Levenberg-Marquardt inertia weight (GLOBALIZATION=LM) */
-  CNT_KEPT,            /* Newton solves with the element matrices of an earlier iterate (TANGENT=KEPT) */
+  CNT_KEPT,            /* Newton solves with the element matrices of an earlier iterate (TANGENT=KEPT, AUTO) */
   CNT_MATRIX_PASSES,   /* element passes that computed the element matrices (the others: forces only) */
   CNT_REJECTED,        /* automatic increments redone because the local error estimate exceeded ERROR TOL */
   CNT_COUNT

@@ -50,7 +50,7 @@ expect "--threads 0" "--threads .*'0'" "$dir/o2" run "$dir/a.inp" --out "$dir/o2
 expect "unknown --precond" "unknown preconditioner 'foo'.*jacobi.*amg" "$dir/o3" run "$dir/a.inp" --out "$dir/o3" --precond foo
 expect "unknown --forcing" "unknown --forcing 'bogus'" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --forcing bogus
 expect "unknown --product" "unknown --product 'csr'.*ebe or assembled" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --product csr
-expect "unknown --tangent" "unknown --tangent 'secant'.*fresh or kept" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --tangent secant
+expect "unknown --tangent" "unknown --tangent 'secant'.*fresh, kept or auto" "$dir/o4" run "$dir/a.inp" --out "$dir/o4" --tangent secant
 expect "unknown --mass" "unknown --mass 'heavy'.*lumped or consistent" "$dir/o4m" run "$dir/a.inp" --out "$dir/o4m" --mass heavy
 expect "no deck" "needs a deck" "" run
 expect "a flag with a value" "option --quiet takes no value" "" run "$dir/a.inp" --quiet=1
