@@ -245,8 +245,16 @@ static void setup_threads(MPI_Comm comm, const run_args *a, run_env *env)
     if (a->bind) env->bound = topo_bind_threads(tp, env->nthreads, env->bindnote, sizeof env->bindnote) > 0;
     topo_summary(tp, node_ranks, env->nthreads, env->bound, env->topoline, sizeof env->topoline);
     topo_warning(tp, node_ranks, env->nthreads, env->warn, sizeof env->warn);
-    topo_destroy(&tp);
   }
+#ifndef PARASOL_SMPI
+  /* one thread on a core of its own on every rank: the sub-phases and the waits on the wall
+   * clock (timing.c, "The fine clock"); PARASOL_TIMING_CPU=exact keeps the CPU clock */
+  const char *tc = getenv("PARASOL_TIMING_CPU");
+  int fine = tp && env->nthreads == 1 && !env->warn[0] && !(tc && !strcmp(tc, "exact"));
+  MPI_Allreduce(MPI_IN_PLACE, &fine, 1, MPI_INT, MPI_MIN, comm);
+  timing_fine_clock(fine);
+#endif
+  topo_destroy(&tp);
 }
 
 /* The balance weights: the defaults, or with --weights or --balance calibrated the file

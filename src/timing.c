@@ -12,6 +12,16 @@
  * - W at start). So the carving applies to every phase on the stack at once, at two clock
  * reads per wait. Wall time is not carved: waiting is part of elapsed time.
  *
+ * The fine clock. A CPU-clock read (CLOCK_PROCESS_CPUTIME_ID) is a system call, ~1.5 us on
+ * this project's VM against ~27 ns for CLOCK_MONOTONIC through the vDSO, and the GMRES
+ * sub-phases and the waits inside them take ~20 reads per GMRES iteration: ~1.5M reads, a
+ * tenth of the study's airbag run. Where a rank runs one thread on a core of its own (no
+ * oversubscription: run.c decides, timing_fine_clock), its CPU time and its elapsed time
+ * advance together outside system calls, so the sub-phases (the indented rows) and the MPI
+ * waits are timed on the wall clock; the Table 2 rows and Total keep the CPU clock, with
+ * the waits (now their wall time) carved out. PARASOL_TIMING_CPU=exact keeps the CPU clock
+ * everywhere. The report's header says which.
+ *
  * Total. The driver times PH_TOTAL itself, from start to end, independently of the rows;
  * the rows summing to Total is then a check the report prints (sum of Table 2 rows as % of
  * Total). Without a PH_TOTAL start, Total is the time since timing_reset.
@@ -56,6 +66,7 @@ static int sp, overflow;              /* overflow: starts not pushed (stack full
 static double counters[CNT_COUNT];
 static double wait_cpu, wait_cpu0;
 static int wait_depth;
+static int fine_wall;                 /* timing_fine_clock: sub-phases and waits on the wall clock */
 static double reset_wall, reset_cpu, reset_wait;
 static time_t reset_date;             /* calendar time of timing_reset: the JSON's "date" */
 static int initialized, warned;
@@ -137,8 +148,26 @@ static double now_cpu(void)
 static void now_both(double *cpu, double *wall) { *cpu = now_cpu(); *wall = now_wall(); }
 #endif
 
-/* W now, including a wait in progress */
-static double wait_now(double cpu) { return wait_cpu + (wait_depth ? cpu - wait_cpu0 : 0.0); }
+/* the clock of the sub-phases and waits: the wall clock under timing_fine_clock(1) */
+static double now_fine(void) { return fine_wall ? now_wall() : now_cpu(); }
+
+/* W now, including a wait in progress; cpu is a CPU-clock read of now, used for the part in
+ * progress unless the waits run on the wall clock */
+static double wait_now(double cpu)
+{
+  if (!wait_depth) return wait_cpu;
+  return wait_cpu + (fine_wall ? now_wall() : cpu) - wait_cpu0;
+}
+
+/* a phase's two clocks: a sub-phase under timing_fine_clock(1) reads the wall clock once */
+static void now_phase(phase_id p, double *cpu, double *wall)
+{
+  if (fine_wall && timing_phase_parent(p) != PH_COUNT) *cpu = *wall = now_wall();
+  else now_both(cpu, wall);
+}
+
+void timing_fine_clock(int wall) { fine_wall = wall != 0; }
+int timing_fine_clock_wall(void) { return fine_wall; }
 
 static int off_master(void) { return omp_in_parallel() && omp_get_thread_num() != 0; }
 
@@ -169,7 +198,7 @@ void timing_start(phase_id p)
   ensure_init();
   phase_rec *r = &ph[p];
   if (r->depth++ == 0) {
-    now_both(&r->cpu0, &r->wall0);
+    now_phase(p, &r->cpu0, &r->wall0);
     r->wait0 = wait_now(r->cpu0);
   }
   if (sp < TIMING_STACK) stack[sp++] = p;
@@ -182,8 +211,10 @@ static void record_stop(phase_id p)
   if (r->depth <= 0) return;
   if (--r->depth == 0) {
     double cpu, wall;
-    now_both(&cpu, &wall);
-    r->cpu += (cpu - r->cpu0) - (wait_now(cpu) - r->wait0);
+    now_phase(p, &cpu, &wall);
+    /* >= 0: under the fine clock a wait that slept instead of spinning carves its wall time
+     * from a CPU time that did not advance */
+    r->cpu += fmax(0.0, (cpu - r->cpu0) - (wait_now(cpu) - r->wait0));
     r->wall += wall - r->wall0;
     r->calls++;
   }
@@ -209,13 +240,13 @@ void timing_stop(phase_id p)
 void timing_wait_begin(void)
 {
   if (off_master()) return;
-  if (wait_depth++ == 0) wait_cpu0 = now_cpu();
+  if (wait_depth++ == 0) wait_cpu0 = now_fine();
 }
 
 void timing_wait_end(void)
 {
   if (off_master() || wait_depth <= 0) return;
-  if (--wait_depth == 0) wait_cpu += now_cpu() - wait_cpu0;
+  if (--wait_depth == 0) wait_cpu += now_fine() - wait_cpu0;
 }
 
 void timing_count(count_id c, double n)
@@ -237,7 +268,7 @@ static void snapshot(phase_id p, double *cpu, double *wall, long long *calls)
   ensure_init();
   const phase_rec *r = &ph[p];
   double c, w;
-  now_both(&c, &w);
+  now_phase(p, &c, &w);
   *cpu = r->cpu;
   *wall = r->wall;
   *calls = r->calls;
@@ -374,9 +405,12 @@ static void print_table_head(FILE *out, const timing_info *info, int P)
           P, P == 1 ? "" : "s", threads, threads == 1 ? "" : "s");
 #else
   fprintf(out, "\nTiming: %d rank%s x %d thread%s. CPU = process CPU seconds summed over all "
-          "threads of a rank, MPI waits carved out; wall = elapsed seconds.\n"
-          "min/avg/max over ranks; imbal = CPU max/avg; %%Total = CPU avg / Total CPU avg.\n",
+          "threads of a rank, MPI waits carved out; wall = elapsed seconds.\n",
           P, P == 1 ? "" : "s", threads, threads == 1 ? "" : "s");
+  if (fine_wall)
+    fprintf(out, "One thread per rank on a core of its own: the indented rows and the MPI waits are timed on the\n"
+            "wall clock (PARASOL_TIMING_CPU=exact: on the CPU clock, ~1.5 us a read).\n");
+  fprintf(out, "min/avg/max over ranks; imbal = CPU max/avg; %%Total = CPU avg / Total CPU avg.\n");
 #endif
   fprintf(out, "%-38s %9s %10s %10s %10s %6s %6s %10s %10s %10s\n", "phase", "calls", "CPU min",
           "CPU avg", "CPU max", "imbal", "%Total", "wall min", "wall avg", "wall max");
@@ -596,6 +630,10 @@ static void json_record(FILE *f, const reduced *R)
   fprintf(f, ",\n  \"cores\": %ld", sysconf(_SC_NPROCESSORS_ONLN));
 #ifdef PARASOL_SMPI
   fputs(",\n  \"clock\": \"simulated (SimGrid SMPI): every time is simulated seconds; cpu = with the MPI waits carved out\"", f);
+#else
+  fputs(fine_wall ? ",\n  \"clock\": \"cpu: process CPU time for the Table 2 rows and Total, the sub-phases and the MPI "
+                    "waits on the wall clock (one thread per rank on a core of its own)\""
+                  : ",\n  \"clock\": \"cpu: process CPU time, MPI waits carved out\"", f);
 #endif
 }
 

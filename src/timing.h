@@ -62,6 +62,10 @@ void timing_start(phase_id p);
 void timing_stop(phase_id p);                /* must match the innermost started phase */
 void timing_wait_begin(void);                /* entering an MPI wait (not compute) */
 void timing_wait_end(void);
+/* wall != 0: the sub-phases and the MPI waits are timed on the wall clock (a rank of one thread
+ * on a core of its own; timing.c says why); 0: the CPU clock everywhere (the default) */
+void timing_fine_clock(int wall);
+int timing_fine_clock_wall(void);
 void timing_count(count_id c, double n);
 void timing_count_max(count_id c, double n);   /* counter = max(counter, n) */
 double timing_counter(count_id c);

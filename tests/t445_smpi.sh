@@ -70,7 +70,7 @@ for d in a m; do
     nr=$(json_count "$r.json" newton_iterations); ns=$(json_count "$s.json" newton_iterations)
     [ -n "$nr" ] && [ "$nr" = "$ns" ] || err "$d np=$np: SMPI $ns Newton iterations, Open MPI $nr"
     grep -q '"clock": "simulated' "$s.json" || err "$d np=$np: the SMPI JSON does not say its clock is simulated"
-    grep -q '"clock"' "$r.json" && err "$d np=$np: the Open MPI JSON has a clock key"
+    grep -q '"clock": "simulated' "$r.json" && err "$d np=$np: the Open MPI JSON says its clock is simulated"
     grep -q '^Timing: .*SIMULATED by SimGrid SMPI' "$s.log" || err "$d np=$np: the SMPI report header does not say SIMULATED"
     lo=0.97; [ $d = m ] && lo=0.93
     for f in cpu_avg wall_avg; do

@@ -17,9 +17,9 @@ export OMP_WAIT_POLICY=PASSIVE
 fail=0
 err() { echo "t450_timing_json: $*"; fail=1; }
 
-# the airbag 30 steps: with the Eisenstat-Walker default its 10 took ~43 ms on 1 rank x 2
-# threads, and the ~2 ms of untimed start-up and teardown missed the 5 % by 0.03 %
-"$PARASOL" gen airbag --n 8 --steps 30 > "$dir/a.inp" || exit 1
+# the airbag 12 x 12, 30 steps: the 8 x 8 bag's increments (~2 ms) left 5-6 % of Total between
+# the phases (start-up, teardown and the clock reads at each phase's ends, ~1.5 us each)
+"$PARASOL" gen airbag --n 12 --steps 30 > "$dir/a.inp" || exit 1
 # the catenary of 80 elements, not 20: the timing module's own clock reads between phases cost
 # ~25 us per increment, 6 % of the 20-element chain's increments with the Eisenstat-Walker
 # default (94-95 % timed, measured) and 1.5 % of these
@@ -99,9 +99,9 @@ run() { # label np threads deck
     --timing-json "$dir/$1.json" > "$dir/$1.log" 2>&1 || { err "$1: run failed"; tail -5 "$dir/$1.log"; }
 }
 
-run a1 1 1 "$dir/a.inp";  check "$dir/a1.json" 1 1 30 130 128 "$dir/a1.log" 1 0
-run a2 2 1 "$dir/a.inp";  check "$dir/a2.json" 2 1 30 130 128 "$dir/a2.log" 1 0
-run a12 1 2 "$dir/a.inp"; check "$dir/a12.json" 1 2 30 130 128 "$dir/a12.log" 1 0
+run a1 1 1 "$dir/a.inp";  check "$dir/a1.json" 1 1 30 290 288 "$dir/a1.log" 1 0
+run a2 2 1 "$dir/a.inp";  check "$dir/a2.json" 2 1 30 290 288 "$dir/a2.log" 1 0
+run a12 1 2 "$dir/a.inp"; check "$dir/a12.json" 1 2 30 290 288 "$dir/a12.log" 1 0
 run c1 1 1 "$dir/c.inp";  check "$dir/c1.json" 1 1 200 81 80 "$dir/c1.log" 0 1
 run m2 2 1 "$dir/m.inp";  SUM=0 check "$dir/m2.json" 2 1 40 34 29 "$dir/m2.log" 1 1
 exit $fail
