@@ -148,7 +148,7 @@ int main(void)
     EQ(s->solver.predictor, PREDICT_DEFAULT); EQ(o.predictor, PREDICT_NEWMARK);
     EQ(o.product, PRODUCT_DEFAULT); EQ(product_resolve(o.product, o.precond), PRODUCT_ASSEMBLED);
     EQ(s->solver.globalization, GLOB_DEFAULT); EQ(o.globalization, GLOB_LM);
-    EQ(s->solver.tangent, TANGENT_DEFAULT); EQ(o.tangent, TANGENT_FRESH);
+    EQ(s->solver.tangent, TANGENT_DEFAULT); EQ(o.tangent, TANGENT_AUTO);
     EQ(s->solver.mass, MASS_DEFAULT); EQ(o.mass, MASS_LUMPED);
     EQ(product_resolve(PRODUCT_DEFAULT, PRECOND_JACOBI), PRODUCT_EBE);   /* the study's method */
     EQ(product_resolve(PRODUCT_EBE, PRECOND_BJACOBI), PRODUCT_EBE);

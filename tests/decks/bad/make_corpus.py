@@ -170,7 +170,7 @@ case("solver_bad_forcing", mk(B, ins={19: ["@@*SOLVER, FORCING=NEWTON"]}), "FORC
 case("solver_bad_predictor", mk(B, ins={19: ["@@*SOLVER, PREDICTOR=EULER"]}), "PREDICTOR=EULER is unknown; use NEWMARK or TAYLOR", "unknown predictor")
 case("solver_bad_product", mk(B, ins={19: ["@@*SOLVER, PRODUCT=CSR"]}), "PRODUCT=CSR is unknown; use EBE or ASSEMBLED", "unknown operator product")
 case("solver_bad_globalization", mk(B, ins={19: ["@@*SOLVER, GLOBALIZATION=TRUST"]}), "GLOBALIZATION=TRUST is unknown; use LM or BACKTRACK", "unknown Newton step control")
-case("solver_bad_tangent", mk(B, ins={19: ["@@*SOLVER, TANGENT=SECANT"]}), "TANGENT=SECANT is unknown; use FRESH or KEPT", "unknown Newton matrices choice")
+case("solver_bad_tangent", mk(B, ins={19: ["@@*SOLVER, TANGENT=SECANT"]}), "TANGENT=SECANT is unknown; use FRESH, KEPT or AUTO", "unknown Newton matrices choice")
 case("solver_bad_mass", mk(B, ins={19: ["@@*SOLVER, MASS=HEAVY"]}), "MASS=HEAVY is unknown; use LUMPED or CONSISTENT", "unknown mass matrix choice")
 case("solver_negative_tolerance", mk(B, ins={19: ["@@*SOLVER, NEWTON TOL=-1"]}), "NEWTON TOL -1 must be > 0", "negative tolerance")
 case("solver_fractional_iterations", mk(B, ins={19: ["@@*SOLVER, MAX ITER=2.5"]}), "MAX ITER '2.5' is not an integer", "iterations not an integer")
