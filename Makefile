@@ -99,7 +99,12 @@ $(BUILD)/experiments/%: experiments/%.c $(LIB)
 
 # parasol for SimGrid SMPI (libsimgrid-dev): run it with smpirun (experiments/speedup/smpi.sh)
 smpi:
-	$(MAKE) SMPI=1 build-smpi/parasol
+	$(MAKE) SMPI=1 build-smpi/parasol build-smpi/burstclock.so
+
+# the preload that times SimGrid's compute bursts on the wall clock (experiments/speedup/burstclock.c)
+build-smpi/burstclock.so: experiments/speedup/burstclock.c
+	@mkdir -p $(@D)
+	gcc -O2 -Wall -Wextra -shared -fPIC -o $@ $< -ldl
 
 # Install what a fresh Debian 12 machine lacks (only as root; otherwise just say what is missing).
 deps:

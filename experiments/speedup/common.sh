@@ -27,3 +27,15 @@ jphase() { jq -r --arg n "$2" --arg f "$3" '.phases[] | select(.name == $n) | .[
 # jcount FILE NAME: a counter
 jcount() { jq -r --arg n "$2" '.counts[$n]' "$1"; }
 load1() { cut -d' ' -f1 /proc/loadavg; }
+# smpirun_b ARGS...: smpirun with SimGrid's compute bursts timed on the wall clock
+# (BURST_CLOCK=wall, the default: LD_PRELOAD of build-smpi/burstclock.so, whose source says
+# why) or on SimGrid's own thread CPU-time clock (BURST_CLOCK=cpu)
+BURST_CLOCK=${BURST_CLOCK:-wall}
+smpirun_b() {
+  case $BURST_CLOCK in
+    wall) [ -f "$root/build-smpi/burstclock.so" ] || { echo "$0: build-smpi/burstclock.so not built (make smpi)" >&2; return 1; }
+          LD_PRELOAD=$root/build-smpi/burstclock.so smpirun "$@" ;;
+    cpu) smpirun "$@" ;;
+    *) echo "$0: BURST_CLOCK=$BURST_CLOCK: wall or cpu" >&2; return 1 ;;
+  esac
+}

@@ -4,7 +4,8 @@
 # with run.sh's latency-bandwidth formula model beside both.
 #   real   mpirun -np P build/parasol run DECK --threads 1 OPTS   (Total: wall max over ranks,
 #          and per-rank CPU with the MPI waits carved out: the compute a core did)
-#   smpi   smpirun -np P on PLATFORM (default cluster128, whose nodes are this machine's cores)
+#   smpi   smpirun -np P on PLATFORM (default cluster128, whose nodes are this machine's cores),
+#          the compute bursts on BURST_CLOCK (common.sh: wall by default, or cpu)
 #          build-smpi/parasol run DECK OPTS                         (simulated wall and busy)
 #   model  the real run's Total CPU max + (messages/P) L + (bytes/P)/B + allreduces 2 ceil(log2 P) L
 #          with L = 1e-6 s, B = 12.5e9 B/s (cluster128's figures)
@@ -50,7 +51,7 @@ for scene in $SCENES; do
       row "$scene" "$P" real "$rep" "$tmp/r.json" "$l0"
       l0=$(load1)
       # shellcheck disable=SC2086
-      smpirun -np "$P" -platform "$pf" -hostfile "$tmp/hosts" --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
+      smpirun_b -np "$P" -platform "$pf" -hostfile "$tmp/hosts" --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
         "$SMPI_PARASOL" run "$tmp/$scene.inp" --out "$tmp/o" --quiet $OPTS --timing-json "$tmp/s.json" > "$tmp/log" 2>&1 ||
         { echo "smpi $scene P=$P failed" >&2; tail -3 "$tmp/log" >&2; exit 1; }
       row "$scene" "$P" smpi "$rep" "$tmp/s.json" "$l0"

@@ -1,7 +1,7 @@
 #!/bin/sh
 # smpi.sh: the speed-up study on a simulated cluster. parasol's SMPI build (make smpi) runs
 # under SimGrid's smpirun on a platform of platforms/: every rank's compute is timed on this
-# machine (thread CPU time) and charged to its simulated host, every message and collective
+# machine (on the wall clock: BURST_CLOCK below) and charged to its simulated host, every message and collective
 # goes through SimGrid's network model, and the timing report is in simulated seconds.
 # For each scene, strategy and P it keeps the run's Table-2 report and timing JSON
 # (OUT/runs/SCENE-STRATEGY-P.{txt,json}) and appends a row to OUT/smpi.csv (so a sweep cut
@@ -13,6 +13,7 @@
 #   PRECOND=bjacobi (explicit: the SMPI build has no AMG to fall back to)   RUN_ARGS="" (more run options)
 #   OUT=results/smpi-PLATFORM   WEIGHTS=OUT/weights.txt (parasol calibrate writes it when missing)
 #   CALIBRATE_SECONDS=2   RESUME=1 (skip runs whose JSON is there)   PLOT=1
+#   BURST_CLOCK=wall (burstclock.c: SimGrid's bursts on the wall clock) or cpu (SimGrid's thread CPU clock)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
 . "$root/experiments/speedup/common.sh"   # PARASOL (gen, calibrate), jq, jphase, jcount, load1
@@ -82,7 +83,7 @@ for scene in $SCENES; do
       [ "$RESUME" = 1 ] && [ -s "$base.json" ] && continue
       t0=$(date +%s.%N)
       # shellcheck disable=SC2086
-      if ! smpirun -np "$P" -platform "$pf" -hostfile "$tmp/hosts" --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
+      if ! smpirun_b -np "$P" -platform "$pf" -hostfile "$tmp/hosts" --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
            "$SMPI_PARASOL" run "$OUT/$scene.inp" --out "$tmp/o" --balance "$strat" --precond "$PRECOND" $wa $RUN_ARGS \
            --timing-json "$base.json" > "$base.txt" 2> "$tmp/err"; then
         echo "smpi.sh: $scene $strat P=$P failed:" >&2; tail -5 "$tmp/err" >&2; rm -f "$base.json"; continue
@@ -117,7 +118,7 @@ awk -F, -v OFS=, 'NR == 1 { next }
           printf "%s,%s,%s,%d,%.4f,%.4f,%.4f,%.4f,%s,%s,%s,%s,%.4f,%d\n", f[1], f[2], f[3], f[4], T / f[8], M / f[11], G / f[14],
             T / f[8] / f[4], f[20], f[21], f[22], f[23], T, n1[k] } }' "$csv" > "$OUT/speedup.csv"
 { echo "platform=$pname ($pf)"; echo "scenes=$SCENES; airbag=$AIRBAG_ARGS; g12=$G12_ARGS; precond=$PRECOND; run_args=$RUN_ARGS"
-  echo "strategies=$STRATEGIES; ranks=$RANKS"; echo "smpirun: $(smpirun -version 2>&1 | head -1)"
+  echo "strategies=$STRATEGIES; ranks=$RANKS"; echo "smpirun: $(smpirun -version 2>&1 | head -1); compute bursts timed on the $BURST_CLOCK clock (BURST_CLOCK)"
   echo "tree: $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown) (build/ and build-smpi/ built from it; each row names its binary's commit)"
   echo "finished $(date -u '+%F %T') UTC on $(hostname), $(getconf _NPROCESSORS_ONLN) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
   # what OUT/runs holds, per scene and strategy; "partial:" names what the full sweep
