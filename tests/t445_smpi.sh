@@ -14,6 +14,9 @@
 #     the Open MPI run's (every phase on 1-2 ranks, the Table 2 rows on 4);
 #   - on 1 and 2 ranks the histories are the Open MPI run's byte for byte;
 #   - --precond amg is refused with exit 64 (no hypre in that build), and so is --threads 2;
+#   - build-smpi/burstclock.so (smpi.sh's BURST_CLOCK=wall) answers the CPU-time clocks with
+#     the wall clock (a 0.2 s sleep advances CLOCK_THREAD_CPUTIME_ID by ~0.2 s under it, by ~0
+#     without), and an SMPI run under it gives the same histories, byte for byte;
 #   - the reduced sweep of experiments/speedup/smpi.sh (tiny airbag and G12, P = 1, 2, 4, two
 #     strategies) finishes with one CSV row per run, a Table-2 report per run, speed-ups whose
 #     reference is the mean of each scene's two P = 1 runs, and plots with sidecars that
@@ -90,6 +93,20 @@ srun 1 run "$dir/a.inp" --out "$dir/x" --quiet --precond amg > "$dir/amg.log" 2>
 [ $rc -eq 64 ] && grep -q "without hypre" "$dir/amg.log" || { err "--precond amg: exit $rc"; tail -3 "$dir/amg.log"; }
 srun 1 run "$dir/a.inp" --out "$dir/x" --quiet --threads 2 > "$dir/thr.log" 2>&1; rc=$?
 [ $rc -eq 64 ] && grep -q "one thread per rank" "$dir/thr.log" || { err "--threads 2: exit $rc"; tail -3 "$dir/thr.log"; }
+
+# the burst clock: CPU-time clocks answered by the wall clock, results unchanged
+bc=$(dirname "$SMPI_PARASOL")/burstclock.so
+if [ ! -f "$bc" ]; then err "$bc not built (make smpi)"
+else
+  slept() { python3 -c 'import time; t = time.clock_gettime(time.CLOCK_THREAD_CPUTIME_ID); time.sleep(0.2); print(time.clock_gettime(time.CLOCK_THREAD_CPUTIME_ID) - t)'; }
+  w=$(LD_PRELOAD=$bc slept); c=$(slept)
+  awk -v w="$w" -v c="$c" 'BEGIN { exit !(w >= 0.19 && w < 2 && c < 0.05) }' ||
+    err "burstclock.so: a 0.2 s sleep advanced the thread CPU clock by $w s under it, $c s without"
+  LD_PRELOAD=$bc srun 2 run "$dir/a.inp" --out "$dir/a-bc" --precond bjacobi > "$dir/a-bc.log" 2>&1 || err "SMPI under burstclock.so failed"
+  for h in "$dir"/a-s2/history-*.csv; do
+    cmp -s "$h" "$dir/a-bc/$(basename "$h")" || err "burstclock.so: $(basename "$h") differs from the plain SMPI run's"
+  done
+fi
 
 # the reduced sweep: 2 scenes x 2 strategies x 3 rank counts = 12 runs
 o="$dir/sweep"
