@@ -69,7 +69,8 @@ LIB_SRC  := $(filter-out src/main.c $(NOT_SRC),$(wildcard src/*.c)) $(wildcard s
 LIB_OBJ  := $(LIB_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC := $(wildcard tests/t*.c)
 TEST_BIN := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
-BENCH_SRC := $(wildcard experiments/*/*.c)
+# every experiments/*/*.c is a benchmark program, but the SMPI preload library (make smpi)
+BENCH_SRC := $(filter-out experiments/speedup/burstclock.c,$(wildcard experiments/*/*.c))
 BENCH_BIN := $(patsubst experiments/%.c,$(BUILD)/experiments/%,$(BENCH_SRC))
 LIB      := $(BUILD)/libparasol.a
 PARASOL  := $(BUILD)/parasol
