@@ -19,7 +19,7 @@
  * oversubscription: run.c decides, timing_fine_clock), its CPU time and its elapsed time
  * advance together outside system calls, so the sub-phases (the indented rows) and the MPI
  * waits are timed on the wall clock; the Table 2 rows and Total keep the CPU clock, with
- * the waits (now their wall time) carved out. PARASOL_TIMING_CPU=exact keeps the CPU clock
+ * the waits (their wall time) carved out. PARASOL_TIMING_CPU=exact keeps the CPU clock
  * everywhere. The report's header says which.
  *
  * Total. The driver times PH_TOTAL itself, from start to end, independently of the rows;
