@@ -745,11 +745,13 @@ int solver_run(MPI_Comm comm, const model *m, decomp *d, const solver_opts_run *
   rc->n = 3 * d->nown; rc->nl = 3 * d->nloc;
   memset(sum, 0, sizeof *sum);
   sum->failed_step = -1;
+  timing_start(PH_SETUP);
   ebe_create(d, &rc->e);
   rc->last_its = -1;
   rc->trace_newton = env()->trace_newton;
   model_scales(rc);
   absurd_setup(rc);
+  timing_stop(PH_SETUP);
   rc->inject_rank = env()->inject_rank;
   rc->inject_inc = env()->inject_inc;
   int need_two = 0;

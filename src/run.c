@@ -412,8 +412,10 @@ int run_command(int argc, char **argv)
                         a.checkpoint_every, a.restart, 10, a.cli.forcing, a.cli.product, a.cli.tangent, a.cli.mass};
   /* the first step's preconditioner, forcing and product, for the header and the timing report */
   const solver_opts so0 = solver_step_opts(&m, 0, &so);
+  timing_start(PH_IO);
   if (rank == 0 && !a.quiet)
     print_header(&m, &a, &so0, nranks, env.nthreads, env.topoline, env.warn, env.bindnote);
+  timing_stop(PH_IO);
 
   solver_summary sum;
   int st = solver_run(comm, &m, d, &so, &sum);

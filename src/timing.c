@@ -18,9 +18,10 @@
  * tenth of the study's airbag run. Where a rank runs one thread on a core of its own (no
  * oversubscription: run.c decides, timing_fine_clock), its CPU time and its elapsed time
  * advance together outside system calls, so the sub-phases (the indented rows) and the MPI
- * waits are timed on the wall clock; the Table 2 rows and Total keep the CPU clock, with
- * the waits (their wall time) carved out. PARASOL_TIMING_CPU=exact keeps the CPU clock
- * everywhere. The report's header says which.
+ * waits are timed on the wall clock; the Table 2 rows and Total keep the CPU clock (one read
+ * per call: now_phase), with the waits carved out at the rank's CPU rate over Total
+ * (snapshot, cpu_rate). PARASOL_TIMING_CPU=exact keeps the CPU clock everywhere. The
+ * report's header says which.
  *
  * Total. The driver times PH_TOTAL itself, from start to end, independently of the rows;
  * the rows summing to Total is then a check the report prints (sum of Table 2 rows as % of
@@ -54,7 +55,8 @@
 #define TIMING_RANK_ROWS 64     /* per-rank rows printed in full up to this many ranks */
 
 typedef struct {
-  double wall, cpu;        /* accumulated, outermost calls only */
+  double wall, cpu;        /* accumulated, outermost calls only; cpu with the waits in it */
+  double wait;             /* the waits inside, accumulated (CPU clock, or wall on the fine clock) */
   long long calls;
   int depth;               /* > 0 while running */
   double wall0, cpu0, wait0;
@@ -148,6 +150,8 @@ static double now_cpu(void)
 static void now_both(double *cpu, double *wall) { *cpu = now_cpu(); *wall = now_wall(); }
 #endif
 
+
+
 /* the clock of the sub-phases and waits: the wall clock under timing_fine_clock(1) */
 static double now_fine(void) { return fine_wall ? now_wall() : now_cpu(); }
 
@@ -159,11 +163,31 @@ static double wait_now(double cpu)
   return wait_cpu + (fine_wall ? now_wall() : cpu) - wait_cpu0;
 }
 
-/* a phase's two clocks: a sub-phase under timing_fine_clock(1) reads the wall clock once */
-static void now_phase(phase_id p, double *cpu, double *wall)
+/* A phase's two clocks. A sub-phase under timing_fine_clock(1) reads the wall clock once.
+ * A Table 2 row's stop reads the CPU clock, then the wall clock, and keeps the pair; its
+ * start reads the wall clock first, then, under the fine clock and within CHAIN_S of the
+ * last pair, takes its CPU start from that pair plus the wall time since (the fine clock's
+ * premise: one thread, a core of its own, CPU and wall advance together), else it reads the
+ * CPU clock. Reading the CPU clock (a system call) at both ends of every row left one such
+ * call per row call outside every row, and the rows short of Total by ~2.5 % on the 12 x 12
+ * airbag's 3 ms increments. A gap longer than CHAIN_S (set-up, or a rank descheduled
+ * between two rows) reads the CPU clock. */
+#define CHAIN_S 1e-4
+static double last_cpu, last_wall;
+static int last_ok;
+static void now_phase(phase_id p, double *cpu, double *wall, int start)
 {
-  if (fine_wall && timing_phase_parent(p) != PH_COUNT) *cpu = *wall = now_wall();
-  else now_both(cpu, wall);
+  if (fine_wall && timing_phase_parent(p) != PH_COUNT) { *cpu = *wall = now_wall(); return; }
+#ifndef PARASOL_SMPI
+  if (start) {
+    *wall = now_wall();
+    if (fine_wall && last_ok && *wall - last_wall < CHAIN_S) *cpu = last_cpu + (*wall - last_wall);
+    else *cpu = now_cpu();
+    return;
+  }
+#endif
+  now_both(cpu, wall);
+  last_cpu = *cpu; last_wall = *wall; last_ok = 1;
 }
 
 void timing_fine_clock(int wall) { fine_wall = wall != 0; }
@@ -182,6 +206,7 @@ void timing_reset(void)
   reset_cpu = now_cpu();
   reset_wait = 0;
   reset_date = time(NULL);
+  last_ok = 0;
   initialized = 1;
 }
 
@@ -198,7 +223,7 @@ void timing_start(phase_id p)
   ensure_init();
   phase_rec *r = &ph[p];
   if (r->depth++ == 0) {
-    now_phase(p, &r->cpu0, &r->wall0);
+    now_phase(p, &r->cpu0, &r->wall0, 1);
     r->wait0 = wait_now(r->cpu0);
   }
   if (sp < TIMING_STACK) stack[sp++] = p;
@@ -211,11 +236,10 @@ static void record_stop(phase_id p)
   if (r->depth <= 0) return;
   if (--r->depth == 0) {
     double cpu, wall;
-    now_phase(p, &cpu, &wall);
-    /* >= 0: under the fine clock a wait that slept instead of spinning carves its wall time
-     * from a CPU time that did not advance */
-    r->cpu += fmax(0.0, (cpu - r->cpu0) - (wait_now(cpu) - r->wait0));
+    now_phase(p, &cpu, &wall, 0);
+    r->cpu += cpu - r->cpu0;
     r->wall += wall - r->wall0;
+    r->wait += wait_now(cpu) - r->wait0;
     r->calls++;
   }
 }
@@ -261,26 +285,56 @@ void timing_count_max(count_id c, double n)
 
 double timing_counter(count_id c) { return c >= 0 && c < CNT_COUNT ? counters[c] : 0.0; }
 
-/* accumulated time of p plus the part of a call still running; Total falls back to the
- * time since reset when it was never started */
-static void snapshot(phase_id p, double *cpu, double *wall, long long *calls)
+/* accumulated time of p plus the part of a call still running, the waits not carved out;
+ * Total falls back to the time since reset when it was never started */
+static void raw_snapshot(phase_id p, double *cpu, double *wall, double *wait, long long *calls)
 {
   ensure_init();
   const phase_rec *r = &ph[p];
   double c, w;
-  now_phase(p, &c, &w);
+  now_phase(p, &c, &w, 0);
   *cpu = r->cpu;
   *wall = r->wall;
+  *wait = r->wait;
   *calls = r->calls;
   if (r->depth > 0) {
-    *cpu += (c - r->cpu0) - (wait_now(c) - r->wait0);
+    *cpu += c - r->cpu0;
     *wall += w - r->wall0;
+    *wait += wait_now(c) - r->wait0;
     if (*calls == 0) *calls = 1;
   } else if (p == PH_TOTAL && r->calls == 0) {
-    *cpu = (c - reset_cpu) - (wait_now(c) - reset_wait);
+    *cpu = c - reset_cpu;
     *wall = w - reset_wall;
+    *wait = wait_now(c) - reset_wait;
     *calls = 1;
   }
+}
+
+/* The rate at which the rank's CPU clock followed its wall clock over Total: 1 where the
+ * fine clock's premise holds; less on a rank descheduled by a foreign load. On the CPU clock
+ * (the waits measured in CPU time) 1. */
+static double cpu_rate(void)
+{
+  if (!fine_wall) return 1.0;
+  double c, w, wt;
+  long long n;
+  raw_snapshot(PH_TOTAL, &c, &w, &wt, &n);
+  return w > 0 && c < w ? c / w : 1.0;
+}
+
+/* The CPU p is charged, the waits carved out. On the CPU clock: CPU less the waits' CPU. On
+ * the fine clock the waits are wall time, and each takes k = cpu_rate() of its wall as CPU,
+ * a sub-phase (timed on the wall clock) k of its wall outside them: where the premise holds
+ * (k = 1) that is the wall time outside the waits; where a foreign load descheduled the rank
+ * (k < 1), carving the waits' whole wall time would take the rows' CPU to 0 with the work
+ * still there, and the same k for every phase keeps the rows adding up to Total. */
+static void snapshot(phase_id p, double *cpu, double *wall, long long *calls)
+{
+  double c, wt;
+  raw_snapshot(p, &c, wall, &wt, calls);
+  const double k = cpu_rate();
+  if (fine_wall && timing_phase_parent(p) != PH_COUNT) *cpu = k * fmax(0.0, c - wt);
+  else *cpu = fmax(0.0, c - k * wt);
 }
 
 double timing_cpu(phase_id p)

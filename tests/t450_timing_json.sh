@@ -17,17 +17,13 @@ export OMP_WAIT_POLICY=PASSIVE
 fail=0
 err() { echo "t450_timing_json: $*"; fail=1; }
 
-# the airbag 12 x 12, 30 steps: the 8 x 8 bag's increments (~2 ms) left 5-6 % of Total between
-# the phases (start-up, teardown and the clock reads at each phase's ends, ~1.5 us each)
+# the airbag 12 x 12, 30 steps (~3 ms increments), the catenary of 80 elements and the mixed
+# deck on 2 ranks (~0.5 ms increments): the rows cover 98-99 % of Total on this project's VM
+# (src/timing.c now_phase: one CPU-clock read per row call, none left between the rows); the
+# 5 % bound leaves room for a slower machine's system calls
 "$PARASOL" gen airbag --n 12 --steps 30 > "$dir/a.inp" || exit 1
-# the catenary of 80 elements, not 20: the timing module's own clock reads between phases cost
-# ~25 us per increment, 6 % of the 20-element chain's increments with the Eisenstat-Walker
-# default (94-95 % timed, measured) and 1.5 % of these
 "$PARASOL" gen catenary --steps 200 --n 80 > "$dir/c.inp" || exit 1
-# the mixed deck (29 elements, 40 steps): its increments of ~0.5 ms on 2 ranks are too short
-# for the 5 % bound, as the timing module's own clock reads cost ~25 us per increment (a fresh
-# clone measured 94.9 % at 40 steps, 95.6 % at 200): its phase sum is not checked (SUM=0),
-# the airbag and catenary runs check it; its phase calls and counts are
+# the mixed deck (29 elements), 40 steps
 sed '106s/^1e-3, 0.01$/1e-3, 0.04/' "$(dirname "$0")/t420_mixed.inp" > "$dir/m.inp" || exit 1
 grep -q '^1e-3, 0.04$' "$dir/m.inp" || { echo "t450: the mixed deck's step line moved"; exit 1; }
 
@@ -103,5 +99,5 @@ run a1 1 1 "$dir/a.inp";  check "$dir/a1.json" 1 1 30 290 288 "$dir/a1.log" 1 0
 run a2 2 1 "$dir/a.inp";  check "$dir/a2.json" 2 1 30 290 288 "$dir/a2.log" 1 0
 run a12 1 2 "$dir/a.inp"; check "$dir/a12.json" 1 2 30 290 288 "$dir/a12.log" 1 0
 run c1 1 1 "$dir/c.inp";  check "$dir/c1.json" 1 1 200 81 80 "$dir/c1.log" 0 1
-run m2 2 1 "$dir/m.inp";  SUM=0 check "$dir/m2.json" 2 1 40 34 29 "$dir/m2.log" 1 1
+run m2 2 1 "$dir/m.inp";  check "$dir/m2.json" 2 1 40 34 29 "$dir/m2.log" 1 1
 exit $fail
