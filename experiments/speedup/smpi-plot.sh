@@ -15,9 +15,10 @@ OUT=${OUT:-$here/results/smpi-cluster128}; SCENES=${SCENES:-airbag g12}
 csv=$OUT/speedup.csv; info=$OUT/run-info.txt
 [ -s "$csv" ] && [ -s "$info" ] || { echo "$0: no $csv or $info (run smpi.sh)" >&2; exit 1; }
 pname=$(sed -n 's/^platform=\([^ ]*\).*/\1/p' "$info")
-partial=""; grep -q '^partial' "$info" && partial="\\nPARTIAL SWEEP: strategies or P missing (run-info.txt)"
 for scene in $SCENES; do
   grep -q "^$pname,$scene," "$csv" || continue
+  # run-info.txt's "partial: not run: SCENE STRATEGY P = ...; SCENE ..." names this scene?
+  partial=""; grep '^partial' "$info" | grep -q "[:;] $scene " && partial="\\nPARTIAL SWEEP: strategies or P missing (run-info.txt)"
   args=$(sed -n "s/.*$scene=\([^;]*\).*/\1/p" "$info" | head -1)
   strats=""
   for s in $STRATEGIES $(cut -d, -f3 "$csv" | sort -u); do   # plotlib's order first, then any other
