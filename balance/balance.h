@@ -86,7 +86,7 @@ double balance_cost_bound(const model *m, const balance_weights *w, int nparts);
  * header line
  *   strategy,parts,cost_imbalance,count_imbalance,node_imbalance,edge_cut,max_neighbors,
  *   bytes_per_exchange,weighted_edge_cut,cost_bound,max_rank,max_M3D3,max_M3D4,max_M3D9,
- *   max_T3D2,max_MASS,max_owned,max_ghost,total_ghost,seconds,note
+ *   max_M3D6,max_M3D8,max_T3D2,max_MASS,max_owned,max_ghost,total_ghost,seconds,note
  * then one row per (strategy, parts); skipped rows are said on stderr. Costs are predicted
  * with w (NULL: built-in defaults). Returns 0, or PS_EINPUT (unknown strategy, bad list). */
 int balance_report(const model *m, const int *parts, int nparts_list, const char *strategies,

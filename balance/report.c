@@ -107,8 +107,9 @@ void balance_report_ranks(const model *m, const int *part, int nparts,
   }
   double total = 0;
   for (int p = 0; p < nparts; p++) total += q.part_cost[p];
-  fprintf(out, "%5s %7s %7s %7s %7s %7s %9s %7s %8s %8s %5s\n", "rank", "M3D3", "M3D4", "M3D9",
-          "T3D2", "MASS", "cost(us)", "share", "owned", "ghost", "nbrs");
+  fprintf(out, "%5s", "rank");
+  for (int t = 0; t < ELEM_NTYPES; t++) fprintf(out, " %7s", report_type_names[t]);
+  fprintf(out, " %9s %7s %8s %8s %5s\n", "cost(us)", "share", "owned", "ghost", "nbrs");
   for (int p = 0; p < nparts; p++) {
     fprintf(out, "%5d", p);
     for (int t = 0; t < ELEM_NTYPES; t++) fprintf(out, " %7lld", tc[(size_t)p * ELEM_NTYPES + t]);

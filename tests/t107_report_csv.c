@@ -1,7 +1,9 @@
 /* t107_report_csv: `parasol partition --csv` output: the header starts with exactly the
  * columns the experiments read, one row per (strategy, parts), every row has as many fields
  * as the header, and the figures in a row agree with balance_quality_compute. Unknown
- * strategies are refused with the list of known ones; the table mode runs. */
+ * strategies are refused with the list of known ones; the table mode runs. With one strategy
+ * and one part count the table ends with the per-rank table: a column per element type under
+ * its name, and each type's column sums over the ranks to the model's count of that type. */
 #include "lib/synth_util.h"
 
 int main(void)
@@ -51,9 +53,44 @@ int main(void)
   f = fopen("/dev/null", "w");
   SYNTH_ASSERT(balance_report(&m, parts, 3, "bogus", 1, &w, f) == PS_EINPUT &&
                strstr(ps_errmsg(), "unknown strategy 'bogus'"), "bogus: %s", ps_errmsg());
-  SYNTH_ASSERT(balance_report(&m, parts, 1, "weighted", 0, &w, f) == 0, "table: %s", ps_errmsg());
   SYNTH_ASSERT(balance_report(&m, parts, 3, "all", 0, &w, f) == 0, "table all: %s", ps_errmsg());
   fclose(f);
+
+  /* the per-rank table of one partition (weighted, 8 parts) */
+  f = open_memstream(&buf, &len);
+  SYNTH_ASSERT(balance_report(&m, parts + 1, 1, "weighted", 0, &w, f) == 0, "table: %s", ps_errmsg());
+  fclose(f);
+  static const char *const tn[ELEM_NTYPES] = {"M3D3", "M3D4", "M3D9", "M3D6", "M3D8", "T3D2", "MASS"};
+  gidx cnt[ELEM_NTYPES];
+  model_type_counts(&m, cnt);
+  char *h = strstr(buf, "\n rank ");
+  SYNTH_ASSERT(h, "no per-rank table in: %.400s", buf);
+  h++;
+  int col[ELEM_NTYPES], ncol = 0;   /* the field index of each type's name in the header */
+  {
+    char hdr[512];
+    size_t n = strcspn(h, "\n");
+    SYNTH_ASSERT(n < sizeof hdr, "header too long");
+    memcpy(hdr, h, n); hdr[n] = 0;
+    for (int t = 0; t < ELEM_NTYPES; t++) col[t] = -1;
+    int k = 0;
+    for (char *sv, *tok = strtok_r(hdr, " ", &sv); tok; tok = strtok_r(NULL, " ", &sv), k++)
+      for (int t = 0; t < ELEM_NTYPES; t++) if (!strcmp(tok, tn[t])) { col[t] = k; ncol++; }
+  }
+  SYNTH_ASSERT(ncol == ELEM_NTYPES, "per-rank header names %d of the %d element types: %.200s", ncol, ELEM_NTYPES, h);
+  long long sum[ELEM_NTYPES] = {0};
+  int rows = 0;
+  for (char *sv, *l = strtok_r(strchr(h, '\n') + 1, "\n", &sv); l; l = strtok_r(NULL, "\n", &sv), rows++) {
+    if (!(l[strspn(l, " ")] >= '0' && l[strspn(l, " ")] <= '9')) break;   /* the notes after the table */
+    long long v[16];
+    int k = 0;
+    for (char *sv2, *tok = strtok_r(l, " ", &sv2); tok && k < 16; tok = strtok_r(NULL, " ", &sv2)) v[k++] = atoll(tok);
+    for (int t = 0; t < ELEM_NTYPES; t++) { SYNTH_ASSERT(col[t] < k, "short row"); sum[t] += v[col[t]]; }
+  }
+  SYNTH_ASSERT(rows == parts[1], "%d per-rank rows, want %d", rows, parts[1]);
+  for (int t = 0; t < ELEM_NTYPES; t++)
+    SYNTH_ASSERT(sum[t] == (long long)cnt[t], "per-rank column %s sums to %lld, the model has %lld", tn[t], sum[t], (long long)cnt[t]);
+  free(buf);
   model_destroy(&m);
   return 0;
 }
