@@ -15,14 +15,6 @@
 
 typedef struct { int a, b; gidx e; } refine_hop;   /* element e of part a borders part b */
 
-static int refine_hop_cmp(const void *x, const void *y)
-{
-  const refine_hop *h = x, *k = y;
-  if (h->a != k->a) return h->a - k->a;
-  if (h->b != k->b) return h->b - k->b;
-  return (h->e > k->e) - (h->e < k->e);
-}
-
 /* State of one refinement: the partition and, per part, its cost and element count. */
 typedef struct {
   const model *m;
@@ -37,7 +29,7 @@ typedef struct {
   int *prev, *queue;
   gidx *via, *hptr, *pptr, *pcur, *plist, *undo_e;
   int *undo_from;
-  refine_hop *hop;
+  refine_hop *hop, *hop2;   /* hop2: the radix sort's scratch, hcap entries too */
   size_t hcap;
 } refine_ctx;
 
@@ -104,6 +96,23 @@ static int refine_make_room(refine_ctx *c, int b, int p, double need, double ck,
   return 0;
 }
 
+/* Sort the hops by part a, then part b, then element e: they are made in increasing e,
+ * so two stable counting sorts, by b and then by a, give that order in O(nh + nparts) where
+ * a qsort per path move was most of the refinement's time at 128 parts (hptr: scratch). */
+static void refine_sort_hops(refine_ctx *c, size_t nh)
+{
+  gidx *cnt = c->hptr;
+  const int np = c->nparts;
+  for (int r = 0; r <= np; r++) cnt[r] = 0;
+  for (size_t i = 0; i < nh; i++) cnt[c->hop[i].b + 1]++;
+  for (int r = 0; r < np; r++) cnt[r + 1] += cnt[r];
+  for (size_t i = 0; i < nh; i++) c->hop2[cnt[c->hop[i].b]++] = c->hop[i];
+  for (int r = 0; r <= np; r++) cnt[r] = 0;
+  for (size_t i = 0; i < nh; i++) cnt[c->hop2[i].a + 1]++;
+  for (int r = 0; r < np; r++) cnt[r + 1] += cnt[r];
+  for (size_t i = 0; i < nh; i++) c->hop[cnt[c->hop2[i].a]++] = c->hop2[i];
+}
+
 /* Try to take one element of class k (cost ck) off part p by a path move: breadth-first
  * search over the part graph whose hops are class-k elements of part a bordering part b;
  * shift one class-k element along each hop p -> ... -> t, so the parts in between keep their
@@ -125,11 +134,15 @@ static int refine_path_class(refine_ctx *c, int p, int k, double ck)
     for (idx_t j = c->xadj[e]; j < c->xadj[e + 1]; j++) {
       int b = part[c->adjncy[j]];
       if (b == part[e]) continue;
-      if (nh == c->hcap) c->hop = ps_realloc(c->hop, (c->hcap *= 2) * sizeof *c->hop);
+      if (nh == c->hcap) {
+        c->hcap *= 2;
+        c->hop = ps_realloc(c->hop, c->hcap * sizeof *c->hop);
+        c->hop2 = ps_realloc(c->hop2, c->hcap * sizeof *c->hop2);
+      }
       c->hop[nh++] = (refine_hop){part[e], b, e};
     }
   }
-  qsort(c->hop, nh, sizeof *c->hop, refine_hop_cmp);
+  refine_sort_hops(c, nh);
   gidx *hptr = c->hptr;
   for (int r = 0; r <= nparts; r++) hptr[r] = 0;
   for (size_t i = 0; i < nh; i++) hptr[c->hop[i].a + 1]++;
@@ -263,10 +276,11 @@ void balance_refine(const model *m, const balance_weights *w, const idx_t *xadj,
     .hcap = 1024,
   };
   c.hop = ps_malloc(c.hcap * sizeof *c.hop);
+  c.hop2 = ps_malloc(c.hcap * sizeof *c.hop2);
   double hi = c.avg * (1 + REFINE_TOL);
   for (int round = 0; round < REFINE_MAX_ROUNDS; round++)
     if (refine_paths(&c, hi) + refine_greedy(&c, hi) == 0) break;
   free(c.prev); free(c.queue); free(c.via); free(c.hptr); free(c.pptr); free(c.pcur); free(c.plist);
-  free(c.undo_e); free(c.undo_from); free(c.hop);
+  free(c.undo_e); free(c.undo_from); free(c.hop); free(c.hop2);
   free(cost); free(ce); free(count); free(cls);
 }
