@@ -97,8 +97,9 @@ static int refine_make_room(refine_ctx *c, int b, int p, double need, double ck,
 }
 
 /* Sort the hops by part a, then part b, then element e: they are made in increasing e,
- * so two stable counting sorts, by b and then by a, give that order in O(nh + nparts) where
- * a qsort per path move was most of the refinement's time at 128 parts (hptr: scratch). */
+ * so two stable counting sorts, by b and then by a, give that order in O(nh + nparts); a
+ * comparison sort per path move would take most of the refinement's time at 128 parts
+ * (hptr: scratch). */
 static void refine_sort_hops(refine_ctx *c, size_t nh)
 {
   gidx *cnt = c->hptr;

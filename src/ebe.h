@@ -10,10 +10,10 @@
 #include "eblock.h"
 #include "vtk.h"
 
-/* Distributed element loads (pressure, drag) of the current step, per block. */
 /* State snapshots (ebe_state_diff): the trace's, and the states of the last pass with matrices. */
 enum { EBE_SNAP_TRACE = 0, EBE_SNAP_MATRICES = 1, EBE_NSNAP = 2 };
 
+/* Distributed element loads (pressure, drag) of the current step, per block. */
 typedef struct {
   int kind;               /* DLOAD_P or DLOAD_DRAG */
   int amp;                /* amplitude index or -1 */

@@ -150,8 +150,6 @@ static double now_cpu(void)
 static void now_both(double *cpu, double *wall) { *cpu = now_cpu(); *wall = now_wall(); }
 #endif
 
-
-
 /* the clock of the sub-phases and waits: the wall clock under timing_fine_clock(1) */
 static double now_fine(void) { return fine_wall ? now_wall() : now_cpu(); }
 
@@ -168,10 +166,10 @@ static double wait_now(double cpu)
  * start reads the wall clock first, then, under the fine clock and within CHAIN_S of the
  * last pair, takes its CPU start from that pair plus the wall time since (the fine clock's
  * premise: one thread, a core of its own, CPU and wall advance together), else it reads the
- * CPU clock. Reading the CPU clock (a system call) at both ends of every row left one such
- * call per row call outside every row, and the rows short of Total by ~2.5 % on the 12 x 12
- * airbag's 3 ms increments. A gap longer than CHAIN_S (set-up, or a rank descheduled
- * between two rows) reads the CPU clock. */
+ * CPU clock. A CPU-clock read (a system call) at both ends of every row would leave one such
+ * call per row call between the rows: ~2.5 % of Total on the 12 x 12 airbag's 3 ms
+ * increments. A gap longer than CHAIN_S (set-up, or a rank descheduled between two rows)
+ * reads the CPU clock. */
 #define CHAIN_S 1e-4
 static double last_cpu, last_wall;
 static int last_ok;
@@ -185,6 +183,8 @@ static void now_phase(phase_id p, double *cpu, double *wall, int start)
     else *cpu = now_cpu();
     return;
   }
+#else
+  (void)start;   /* one simulated clock for both */
 #endif
   now_both(cpu, wall);
   last_cpu = *cpu; last_wall = *wall; last_ok = 1;

@@ -39,3 +39,9 @@ smpirun_b() {
     *) echo "$0: BURST_CLOCK=$BURST_CLOCK: wall or cpu" >&2; return 1 ;;
   esac
 }
+# smpi_hosts PLATFORM_XML: the platform's hosts, in order, one per line (its first <cluster>:
+# prefix + radical 0-N + suffix), one rank per host for smpirun's -hostfile
+smpi_hosts() {
+  sed -n 's/.*prefix="\([^"]*\)".*radical="0-\([0-9]*\)".*suffix="\([^"]*\)".*/\1 \2 \3/p' "$1" | head -1 |
+    { read -r pre last suf; i=0; while [ "$i" -le "$last" ]; do echo "$pre$i$suf"; i=$((i + 1)); done; }
+}

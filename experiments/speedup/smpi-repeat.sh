@@ -12,14 +12,15 @@
 #     noise only adds time, so the minimum is the estimate least inflated by it).
 #   SCENE=g12 STRATEGY=weighted P=128 R=3 PLATFORM=cluster128 OUT=results/smpi-repeat
 #   JOBS=1 (runs at once: 2 on this 2-core machine; each smpirun is one host process)
-#   G12_ARGS / AIRBAG_ARGS / PRECOND / RUN_ARGS (more run options, e.g. --weights F) as smpi.sh; PIN=1 pins run k to core k mod JOBS (taskset)
+#   G12_ARGS / AIRBAG_ARGS / PRECOND / RUN_ARGS (more run options, e.g. --weights F) as smpi.sh;
+#   BURST_CLOCK=wall (common.sh's smpirun_b)
 #   RESUME=1 keeps the runs whose JSON is in OUT (the report again from them)
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
 . "$root/experiments/speedup/common.sh"
 SMPI_PARASOL=${SMPI_PARASOL:-$root/build-smpi/parasol}
 [ -x "$SMPI_PARASOL" ] || { echo "$0: $SMPI_PARASOL not built (make smpi)" >&2; exit 1; }
-SCENE=${SCENE:-g12}; STRATEGY=${STRATEGY:-weighted}; P=${P:-128}; R=${R:-3}; JOBS=${JOBS:-1}; PIN=${PIN:-0}
+SCENE=${SCENE:-g12}; STRATEGY=${STRATEGY:-weighted}; P=${P:-128}; R=${R:-3}; JOBS=${JOBS:-1}
 RESUME=${RESUME:-0}
 PLATFORM=${PLATFORM:-cluster128}; pf=$here/platforms/$PLATFORM.xml
 AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 50}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
@@ -27,8 +28,7 @@ PRECOND=${PRECOND:-bjacobi}; RUN_ARGS=${RUN_ARGS:-}
 OUT=${OUT:-$here/results/smpi-repeat}
 mkdir -p "$OUT"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export OMP_NUM_THREADS=1
-sed -n 's/.*prefix="\([^"]*\)".*radical="0-\([0-9]*\)".*suffix="\([^"]*\)".*/\1 \2 \3/p' "$pf" | head -1 |
-  { read -r pre last suf; i=0; while [ "$i" -le "$last" ]; do echo "$pre$i$suf"; i=$((i + 1)); done; } > "$tmp/hosts"
+smpi_hosts "$pf" > "$tmp/hosts"
 case $SCENE in airbag) args=$AIRBAG_ARGS ;; g12) args=$G12_ARGS ;; *) echo "$0: unknown scene $SCENE" >&2; exit 1 ;; esac
 # shellcheck disable=SC2086
 "$PARASOL" gen "$SCENE" $args > "$tmp/deck.inp"
@@ -37,11 +37,10 @@ k=1
 while [ "$k" -le "$R" ]; do
   j=0
   while [ "$j" -lt "$JOBS" ] && [ "$k" -le "$R" ]; do
-    pin=""; [ "$PIN" = 1 ] && command -v taskset >/dev/null 2>&1 && pin="taskset -c $((k % JOBS))"
     # shellcheck disable=SC2086
     ( [ "$RESUME" = 1 ] && [ -s "$OUT/$tag-r$k.json" ] && exit 0
       t0=$(date +%s.%N)
-      $pin env LD_PRELOAD="$root/build-smpi/burstclock.so" smpirun -np "$P" -platform "$pf" -hostfile "$tmp/hosts" \
+      smpirun_b -np "$P" -platform "$pf" -hostfile "$tmp/hosts" \
         --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
         "$SMPI_PARASOL" run "$tmp/deck.inp" --out "$tmp/o$k" --balance "$STRATEGY" --precond "$PRECOND" $RUN_ARGS \
         --timing-json "$OUT/$tag-r$k.json" > "$OUT/$tag-r$k.txt" 2> "$tmp/err$k" || { tail -3 "$tmp/err$k" >&2; exit 1; }
@@ -54,8 +53,8 @@ done
 for k in $(seq 1 "$R"); do
   jq -r --arg k "$k" '.per_rank[] | [$k, .rank, .matrices_cpu, .measured_share, .predicted_share] | @tsv' "$OUT/$tag-r$k.json"
 done > "$tmp/ranks.tsv"
-{ echo "# smpi-repeat.sh: $tag, R=$R runs (JOBS=$JOBS, PIN=$PIN) on $PLATFORM; $(date -u '+%F %T') UTC, $(hostname), commit $(git -C "$root" describe --always --dirty 2>/dev/null)"
-  echo "# deck: gen $SCENE $args; smpirun -np $P ... run --balance $STRATEGY --precond $PRECOND $RUN_ARGS (burst clock: wall)"
+{ echo "# smpi-repeat.sh: $tag, R=$R runs (JOBS=$JOBS) on $PLATFORM; $(date -u '+%F %T') UTC, $(hostname), commit $(git -C "$root" describe --always --dirty 2>/dev/null)"
+  echo "# deck: gen $SCENE $args; smpirun -np $P ... run --balance $STRATEGY --precond $PRECOND $RUN_ARGS (burst clock: $BURST_CLOCK)"
   for k in $(seq 1 "$R"); do echo "# run $k: host $(cat "$OUT/$tag-r$k.host") (s, load)"; done
   awk -F'\t' -v R="$R" '
     { k = $1; r = $2; m[k, r] = $3; q[k, r] = $4 / $5; n[k]++; if (r + 1 > nr) nr = r + 1 }

@@ -24,8 +24,7 @@ OUT=${OUT:-$here/results}; LAT=1e-6; BW=12.5e9
 pf=$here/platforms/$PLATFORM.xml
 export OMP_NUM_THREADS=1
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-sed -n 's/.*prefix="\([^"]*\)".*radical="0-\([0-9]*\)".*suffix="\([^"]*\)".*/\1 \2 \3/p' "$pf" | head -1 |
-  { read -r pre last suf; i=0; while [ "$i" -le "$last" ]; do echo "$pre$i$suf"; i=$((i + 1)); done; } > "$tmp/hosts"
+smpi_hosts "$pf" > "$tmp/hosts"
 csv=$OUT/smpi-validate.csv
 echo "scene,ranks,kind,rep,wall_s,busy_max_s,busy_avg_s,wait_avg_s,newton,gmres_its,messages,bytes,allreduces,load1_before,load1_after,commit,date" > "$csv"
 # row SCENE P KIND REP JSON LOAD_BEFORE

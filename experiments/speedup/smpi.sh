@@ -33,9 +33,7 @@ CALIBRATE_SECONDS=${CALIBRATE_SECONDS:-2}; RESUME=${RESUME:-0}; PLOT=${PLOT:-1}
 export OMP_NUM_THREADS=1
 mkdir -p "$OUT/runs"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 
-# the platform's hosts, in order: one rank per host (cluster prefix + radical 0-N + suffix)
-sed -n 's/.*prefix="\([^"]*\)".*radical="0-\([0-9]*\)".*suffix="\([^"]*\)".*/\1 \2 \3/p' "$pf" | head -1 |
-  { read -r pre last suf; i=0; while [ "$i" -le "$last" ]; do echo "$pre$i$suf"; i=$((i + 1)); done; } > "$tmp/hosts"
+smpi_hosts "$pf" > "$tmp/hosts"
 nhost=$(wc -l < "$tmp/hosts")
 [ "$nhost" -gt 0 ] || { echo "$0: $pf: no <cluster prefix= radical=0-N suffix=>" >&2; exit 1; }
 
