@@ -1,6 +1,9 @@
 /* comm.c: the communication trace, localize/globalize and the wrapped reductions.
  * The only file with point-to-point MPI. Every exchange posts all receives, then all
- * sends, then one MPI_Waitall; unpacking walks neighbours in ascending rank order. */
+ * sends, then one MPI_Waitall; unpacking walks neighbours in ascending rank order. A list
+ * that is empty (the shared nodes of a pair of ranks are often all owned by one of them, so
+ * one direction of each exchange carries nothing) posts no message: both sides know its
+ * length from the trace. */
 #include "comm.h"
 #include "error.h"
 #include "timing.h"
@@ -161,13 +164,15 @@ static void exchange(comm_trace *t, const real *v, int ncomp, const lidx *pptr, 
   int nr = 0;
   for (int s = 0; s < t->nnbr; s++) {
     int cnt = (int)(uptr[s + 1] - uptr[s]) * ncomp;
+    if (cnt == 0) continue;
     MPI_Irecv(t->rbuf + (size_t)uptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], tag, t->comm, &t->req[nr++]);
   }
   for (int s = 0; s < t->nnbr; s++) {
+    int cnt = (int)(pptr[s + 1] - pptr[s]) * ncomp;
+    if (cnt == 0) continue;
     real *b = t->sbuf + (size_t)pptr[s] * ncomp;
     for (lidx k = pptr[s]; k < pptr[s + 1]; k++)
       for (int c = 0; c < ncomp; c++) *b++ = v[(size_t)pidx[k] * ncomp + c];
-    int cnt = (int)(pptr[s + 1] - pptr[s]) * ncomp;
     MPI_Isend(t->sbuf + (size_t)pptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], tag, t->comm, &t->req[nr++]);
     t->messages++;
     t->bytes += (long long)cnt * (long long)sizeof(real);
@@ -194,14 +199,16 @@ void comm_globalize(comm_trace *t, real *v, int ncomp)
   int nr = 0;
   for (int s = 0; s < t->nnbr; s++) {
     int cnt = (int)(t->send_ptr[s + 1] - t->send_ptr[s]) * ncomp;
+    if (cnt == 0) continue;
     MPI_Irecv(t->sbuf + (size_t)t->send_ptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], TAG_GLOBALIZE,
               t->comm, &t->req[nr++]);
   }
   for (int s = 0; s < t->nnbr; s++) {
+    int cnt = (int)(t->recv_ptr[s + 1] - t->recv_ptr[s]) * ncomp;
+    if (cnt == 0) continue;
     real *b = t->rbuf + (size_t)t->recv_ptr[s] * ncomp;
     for (lidx k = t->recv_ptr[s]; k < t->recv_ptr[s + 1]; k++)
       for (int c = 0; c < ncomp; c++) *b++ = v[(size_t)t->recv_idx[k] * ncomp + c];
-    int cnt = (int)(t->recv_ptr[s + 1] - t->recv_ptr[s]) * ncomp;
     MPI_Isend(t->rbuf + (size_t)t->recv_ptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], TAG_GLOBALIZE,
               t->comm, &t->req[nr++]);
     t->messages++;
@@ -247,10 +254,4 @@ int comm_allreduce_int_sum(comm_trace *t, int x)
   MPI_Allreduce(MPI_IN_PLACE, &x, 1, MPI_INT, MPI_SUM, t->comm);
   timing_wait_end();
   return x;
-}
-
-void comm_predict(const comm_trace *t, int ncomp, long long *messages, long long *bytes)
-{
-  *messages = t->nnbr;
-  *bytes = (long long)t->send_ptr[t->nnbr] * ncomp * (long long)sizeof(real);
 }

@@ -49,8 +49,4 @@ void comm_allreduce_max(comm_trace *t, real *x, int n);
 int comm_allreduce_int_max(comm_trace *t, int x);
 int comm_allreduce_int_sum(comm_trace *t, int x);
 
-/* Messages and bytes one localize of ncomp components sends from this rank (the trace's
- * prediction, for tests and the quality report). */
-void comm_predict(const comm_trace *t, int ncomp, long long *messages, long long *bytes);
-
 #endif
