@@ -115,10 +115,15 @@ awk -F, -v OFS=, 'NR == 1 { next }
           T = t1[k] / n1[k]; M = m1[k] / n1[k]; G = g1[k] / n1[k]
           printf "%s,%s,%s,%d,%.4f,%.4f,%.4f,%.4f,%s,%s,%s,%s,%.4f,%d\n", f[1], f[2], f[3], f[4], T / f[8], M / f[11], G / f[14],
             T / f[8] / f[4], f[20], f[21], f[22], f[23], T, n1[k] } }' "$csv" > "$OUT/speedup.csv"
-{ echo "platform=$pname ($pf)"; echo "scenes=$SCENES; airbag=$AIRBAG_ARGS; g12=$G12_ARGS; precond=$PRECOND; run_args=$RUN_ARGS"
+# the last sweep's settings (lines up to "runs:") stay when this invocation ran nothing
+# (SCENES empty: CSV and plots again), so a redraw does not overwrite what the runs were
+{ if [ -z "$SCENES" ] && [ -s "$OUT/run-info.txt" ]; then sed -n '/^runs: /q; p' "$OUT/run-info.txt"
+  else
+  echo "platform=$pname ($pf)"; echo "scenes=$SCENES; airbag=$AIRBAG_ARGS; g12=$G12_ARGS; precond=$PRECOND; run_args=$RUN_ARGS"
   echo "strategies=$STRATEGIES; ranks=$RANKS"; echo "smpirun: $(smpirun -version 2>&1 | head -1); compute bursts timed on the $BURST_CLOCK clock (BURST_CLOCK)"
   echo "tree: $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown) (build/ and build-smpi/ built from it; each row names its binary's commit)"
   echo "finished $(date -u '+%F %T') UTC on $(hostname), $(getconf _NPROCESSORS_ONLN) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
+  fi
   # what OUT/runs holds, per scene and strategy; "partial:" names what the full sweep
   # (P = 1, 2, 4, ..., 128 for the five strategies of the study and both scenes) lacks
   awk -F, 'NR > 1 { k = $2 " " $3; if (!(k in r)) { o[++n] = k; r[k] = "" }; r[k] = r[k] " " $4; h[$2 SUBSEP $3 SUBSEP $4] = 1 }
@@ -126,6 +131,7 @@ awk -F, -v OFS=, 'NR == 1 { next }
           ns = split("airbag g12", S, " "); nt = split("block metis weighted multi calibrated", T, " ")
           for (a = 1; a <= ns; a++) for (b = 1; b <= nt; b++) { m = ""; for (p = 1; p <= 128; p *= 2) if (!((S[a] SUBSEP T[b] SUBSEP p) in h)) m = m " " p
             if (m != "") miss = miss sprintf("%s%s %s P =%s", miss == "" ? "" : "; ", S[a], T[b], m) }
-          if (miss != "") print "partial: not run: " miss }' "$csv"; } > "$OUT/run-info.txt"
+          if (miss != "") print "partial: not run: " miss }' "$csv"; } > "$tmp/run-info.txt"
+mv "$tmp/run-info.txt" "$OUT/run-info.txt"
 [ "$PLOT" = 1 ] && command -v gnuplot >/dev/null 2>&1 || exit 0
 OUT=$OUT sh "$here/smpi-plot.sh"
