@@ -146,7 +146,6 @@ void comm_trace_destroy(comm_trace **tp)
   *tp = NULL;
 }
 
-/* One exchange: pack `from` lists into sbuf, receive into rbuf over `to` lists. */
 /* The persistent buffers hold ncomp_max components per node: more is a caller's bug, and
  * writing past them would corrupt memory silently, so stop loudly. */
 static void check_ncomp(const comm_trace *t, int ncomp)
@@ -158,22 +157,25 @@ static void check_ncomp(const comm_trace *t, int ncomp)
   }
 }
 
+/* One halo exchange: values v at the nodes of the pack lists (pptr/pidx, per neighbour) go
+ * out from pbuf; what comes in lands in ubuf in the unpack lists' layout (uptr). localize
+ * packs the send lists into sbuf and receives into rbuf; globalize the other way round. */
 static void exchange(comm_trace *t, const real *v, int ncomp, const lidx *pptr, const lidx *pidx,
-                     const lidx *uptr, int tag)
+                     real *pbuf, const lidx *uptr, real *ubuf, int tag)
 {
   int nr = 0;
   for (int s = 0; s < t->nnbr; s++) {
     int cnt = (int)(uptr[s + 1] - uptr[s]) * ncomp;
     if (cnt == 0) continue;
-    MPI_Irecv(t->rbuf + (size_t)uptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], tag, t->comm, &t->req[nr++]);
+    MPI_Irecv(ubuf + (size_t)uptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], tag, t->comm, &t->req[nr++]);
   }
   for (int s = 0; s < t->nnbr; s++) {
     int cnt = (int)(pptr[s + 1] - pptr[s]) * ncomp;
     if (cnt == 0) continue;
-    real *b = t->sbuf + (size_t)pptr[s] * ncomp;
+    real *b = pbuf + (size_t)pptr[s] * ncomp;
     for (lidx k = pptr[s]; k < pptr[s + 1]; k++)
       for (int c = 0; c < ncomp; c++) *b++ = v[(size_t)pidx[k] * ncomp + c];
-    MPI_Isend(t->sbuf + (size_t)pptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], tag, t->comm, &t->req[nr++]);
+    MPI_Isend(pbuf + (size_t)pptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], tag, t->comm, &t->req[nr++]);
     t->messages++;
     t->bytes += (long long)cnt * (long long)sizeof(real);
   }
@@ -186,7 +188,7 @@ void comm_localize(comm_trace *t, real *v, int ncomp)
 {
   check_ncomp(t, ncomp);
   if (t->nnbr == 0) return;
-  exchange(t, v, ncomp, t->send_ptr, t->send_idx, t->recv_ptr, TAG_LOCALIZE);
+  exchange(t, v, ncomp, t->send_ptr, t->send_idx, t->sbuf, t->recv_ptr, t->rbuf, TAG_LOCALIZE);
   for (lidx k = 0; k < t->recv_ptr[t->nnbr]; k++)
     for (int c = 0; c < ncomp; c++) v[(size_t)t->recv_idx[k] * ncomp + c] = t->rbuf[(size_t)k * ncomp + c];
 }
@@ -196,27 +198,7 @@ void comm_globalize(comm_trace *t, real *v, int ncomp)
   check_ncomp(t, ncomp);
   if (t->nnbr == 0) return;
   /* ghosts send their partial sums; owners receive into the send-list layout */
-  int nr = 0;
-  for (int s = 0; s < t->nnbr; s++) {
-    int cnt = (int)(t->send_ptr[s + 1] - t->send_ptr[s]) * ncomp;
-    if (cnt == 0) continue;
-    MPI_Irecv(t->sbuf + (size_t)t->send_ptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], TAG_GLOBALIZE,
-              t->comm, &t->req[nr++]);
-  }
-  for (int s = 0; s < t->nnbr; s++) {
-    int cnt = (int)(t->recv_ptr[s + 1] - t->recv_ptr[s]) * ncomp;
-    if (cnt == 0) continue;
-    real *b = t->rbuf + (size_t)t->recv_ptr[s] * ncomp;
-    for (lidx k = t->recv_ptr[s]; k < t->recv_ptr[s + 1]; k++)
-      for (int c = 0; c < ncomp; c++) *b++ = v[(size_t)t->recv_idx[k] * ncomp + c];
-    MPI_Isend(t->rbuf + (size_t)t->recv_ptr[s] * ncomp, cnt, MPI_DOUBLE, t->nbr[s], TAG_GLOBALIZE,
-              t->comm, &t->req[nr++]);
-    t->messages++;
-    t->bytes += (long long)cnt * (long long)sizeof(real);
-  }
-  timing_wait_begin();
-  MPI_Waitall(nr, t->req, MPI_STATUSES_IGNORE);
-  timing_wait_end();
+  exchange(t, v, ncomp, t->recv_ptr, t->recv_idx, t->rbuf, t->send_ptr, t->sbuf, TAG_GLOBALIZE);
   /* fixed order: neighbours ascending, then list order */
   for (lidx k = 0; k < t->send_ptr[t->nnbr]; k++)
     for (int c = 0; c < ncomp; c++) v[(size_t)t->send_idx[k] * ncomp + c] += t->sbuf[(size_t)k * ncomp + c];
