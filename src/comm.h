@@ -25,6 +25,7 @@ typedef struct {
   int ncomp_max;
   MPI_Request *req;
   long long messages, bytes;  /* counters of every exchange so far */
+  struct comm_sum_s *sum;     /* the interface sum's lists (comm_sum_create), NULL before */
 } comm_trace;
 
 /* Build the trace. gnode[nloc]: global node index of each local node (owned first);
@@ -42,6 +43,24 @@ void comm_localize(comm_trace *t, real *v, int ncomp);
 /* ghost partial sums -> added into owners (element -> system mode), neighbours summed
  * in ascending rank order so the result is independent of message arrival order. */
 void comm_globalize(comm_trace *t, real *v, int ncomp);
+
+/* The interface sum: element mode -> element mode in one exchange where globalize and
+ * localize take two. v holds each holder's partial values at its local nodes (a product of
+ * its own elements); afterwards every rank holding a node has the same total of all the
+ * holders' partials, added in globalize's order (the owner's partial, then the other
+ * holders' by ascending rank): the owner has globalize's bits and every copy the owner's.
+ * A node held by at most direct_max ranks is summed by each holder from the partials the
+ * holders send one another; a node held by more (a hub: a confluence of lines) goes through
+ * its owner, which sends the total back in a second round that only the hubs' holders
+ * take part in. The lists are built once (comm_sum_create). */
+/* Nodes held by more ranks go through their owner (PARASOL_SUM_DIRECT overrides): a
+ * direct sum among h holders costs h (h - 1) messages where the owner's route costs 2 (h - 1). */
+#define COMM_SUM_DIRECT_MAX 4
+/* holders of local node l: hold[hptr[l] .. hptr[l+1]), ascending, this rank included;
+ * owner[l] the owner rank of local node l. Collective: checks both sides agree. */
+int comm_sum_create(comm_trace *t, lidx nloc, const gidx *gnode, const lidx *hptr,
+                    const int *hold, const int *owner, int direct_max);
+void comm_sum(comm_trace *t, real *v, int ncomp);
 
 /* Wrapped reductions: time spent waiting is carved out of the CPU phases. */
 void comm_allreduce_sum(comm_trace *t, real *x, int n);

@@ -6,6 +6,7 @@
  * list maps each local node to the element corners that touch it, ascending, so every
  * node sum has one fixed order whatever the thread count. */
 #include "decomp.h"
+#include "env.h"
 #include "error.h"
 
 #include <stdlib.h>
@@ -144,51 +145,64 @@ static void gather_list(decomp *d)
   free(fill);
 }
 
-/* The other ranks touching each owned node, ascending and once each: CSR *optr_out[nown+1]
- * into *oranks_out. */
-static void owned_node_ranks(const decomp *d, const model *m, const int *part, const int *owner,
-                             lidx **optr_out, int **oranks_out)
+/* The holders of each local node: its owner and the ranks of the elements that touch it,
+ * ascending and once each, this rank included (CSR *hptr_out[nloc+1] into *hold_out). Every
+ * rank derives them from the same full model, so the holders of a node agree everywhere. */
+static void local_holders(const decomp *d, const model *m, const int *part, const int *owner,
+                          lidx **hptr_out, int **hold_out)
 {
-  const int me = d->rank;
-  const lidx nown = d->nown;
-  size_t npair = 0, cap = 1024;
+  const lidx nloc = d->nloc;
+  size_t npair = 0, cap = 2 * (size_t)nloc + 1024;
   node_rank *pairs = ps_malloc(cap * sizeof *pairs);
-  for (gidx e = 0; e < m->nelem; e++) {
-    if (part[e] == me) continue;
+  for (lidx l = 0; l < nloc; l++) pairs[npair++] = (node_rank){l, owner[d->gnode[l]]};
+  for (gidx e = 0; e < m->nelem; e++)
     for (gidx k = m->eptr[e]; k < m->eptr[e + 1]; k++) {
-      gidx n = m->eind[k];
-      if (owner[n] != me) continue;
+      const gidx l = d->g2l[m->eind[k]];
+      if (l < 0) continue;
       if (npair == cap) { cap *= 2; pairs = ps_realloc(pairs, cap * sizeof *pairs); }
-      pairs[npair++] = (node_rank){(lidx)d->g2l[n], part[e]};
+      pairs[npair++] = (node_rank){(lidx)l, part[e]};
     }
-  }
   qsort(pairs, npair, sizeof *pairs, cmp_node_rank);
-  lidx *optr = ps_calloc((size_t)nown + 1, sizeof *optr);
-  int *oranks = ps_malloc((npair + 1) * sizeof *oranks);
-  size_t no = 0;
+  lidx *hptr = ps_calloc((size_t)nloc + 1, sizeof *hptr);
+  int *hold = ps_malloc((npair + 1) * sizeof *hold);
+  size_t nh = 0;
   for (size_t k = 0; k < npair; k++) {
     if (k > 0 && pairs[k].node == pairs[k - 1].node && pairs[k].rank == pairs[k - 1].rank) continue;
-    oranks[no++] = pairs[k].rank;
-    optr[pairs[k].node + 1]++;
+    hold[nh++] = pairs[k].rank;
+    hptr[pairs[k].node + 1]++;
   }
-  for (lidx n = 0; n < nown; n++) optr[n + 1] += optr[n];
+  for (lidx l = 0; l < nloc; l++) hptr[l + 1] += hptr[l];
   free(pairs);
-  *optr_out = optr;
-  *oranks_out = oranks;
+  *hptr_out = hptr;
+  *hold_out = hold;
 }
 
-/* the communication trace from the owners of the ghosts and the other ranks touching each
- * owned node (collective) */
+/* the communication trace from the owners of the ghosts and the other holders of each owned
+ * node, and the interface sum's lists from the holders of every local node (collective) */
 static int make_trace(MPI_Comm comm, decomp *d, const model *m, const int *part, const int *owner)
 {
   const lidx nown = d->nown, nloc = d->nloc;
-  int *ghost_owner = ps_malloc((size_t)(nloc - nown + 1) * sizeof *ghost_owner);
-  for (lidx g = nown; g < nloc; g++) ghost_owner[g - nown] = owner[d->gnode[g]];
-  lidx *optr;
-  int *oranks;
-  owned_node_ranks(d, m, part, owner, &optr, &oranks);
-  int rc = comm_trace_create(comm, nown, nloc, d->gnode, ghost_owner, optr, oranks, 9, &d->trace);
-  free(ghost_owner); free(optr); free(oranks);
+  int *lowner = ps_malloc((size_t)(nloc + 1) * sizeof *lowner);
+  for (lidx l = 0; l < nloc; l++) lowner[l] = owner[d->gnode[l]];
+  lidx *hptr;
+  int *hold;
+  local_holders(d, m, part, owner, &hptr, &hold);
+  /* the other holders of each owned node */
+  lidx *optr = ps_calloc((size_t)nown + 1, sizeof *optr);
+  int *oranks = ps_malloc(((size_t)hptr[nown] + 1) * sizeof *oranks);
+  lidx no = 0;
+  for (lidx l = 0; l < nown; l++) {
+    for (lidx k = hptr[l]; k < hptr[l + 1]; k++)
+      if (hold[k] != d->rank) oranks[no++] = hold[k];
+    optr[l + 1] = no;
+  }
+  int rc = comm_trace_create(comm, nown, nloc, d->gnode, lowner + nown, optr, oranks, 9, &d->trace);
+  if (rc == PS_OK) {
+    const char *sd = env()->sum_direct;
+    const int direct_max = sd && atoi(sd) >= 1 ? atoi(sd) : COMM_SUM_DIRECT_MAX;
+    rc = comm_sum_create(d->trace, nloc, d->gnode, hptr, hold, lowner, direct_max);
+  }
+  free(lowner); free(optr); free(oranks); free(hptr); free(hold);
   return rc;
 }
 

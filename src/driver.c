@@ -247,6 +247,8 @@ static void run_vectors(run_ctx *rc, int need_two)
   rc->F = vec(nl); rc->xl = vec(nl); rc->yl = vec(nl);
   rc->G = vec(n); rc->du = vec(n); rc->Q0 = vec(n); rc->Pn = vec(n); rc->Dg = vec(n);
   rc->gwork = vec(n); rc->fixval = vec(n);
+  rc->sum_b = vec(nl); rc->sum_x = vec(nl); rc->sum_Dg = vec(nl); rc->sum9 = vec(3 * nl);
+  rc->sum_fixed = ps_calloc((size_t)nl + 1, 1);
   if (need_two) rc->pw = vec(n);   /* only the two-level cycle uses it */
   rc->fixed = ps_calloc((size_t)n + 1, 1);
   rc->M = vec(nl); rc->C = vec(nl);
@@ -324,7 +326,8 @@ static void run_free(run_ctx *rc)
   free(rc->Gv); free(rc->gamp); free(rc->cl_dof); free(rc->cl_val); free(rc->cl_amp);
   free(rc->u0); free(rc->v0); free(rc->a0); free(rc->u1); free(rc->v1); free(rc->a1);
   free(rc->F); free(rc->xl); free(rc->yl); free(rc->G); free(rc->du); free(rc->Q0); free(rc->Pn);
-  free(rc->Dg); ebe_precond_free(&rc->pc); free(rc->gwork); free(rc->fixval); free(rc->fixed); free(rc->M); free(rc->C);
+  free(rc->Dg); ebe_precond_free(&rc->pc); free(rc->gwork); free(rc->fixval);
+  free(rc->sum_b); free(rc->sum_x); free(rc->sum_Dg); free(rc->sum9); free(rc->sum_fixed); free(rc->fixed); free(rc->M); free(rc->C);
   free(rc->zl); free(rc->ml); free(rc->rf);
   csvlog_close(&rc->inc_log);
   csvlog_close(&rc->energy_log);

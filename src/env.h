@@ -17,6 +17,8 @@ typedef struct {
   const char *coarse_nodes, *coarse_modes, *coarse_cycle, *coarse_rebuild;
   /* VTK frames (docs/OUTPUT.md) */
   const char *vtk_zlib, *vtk_ascii;
+  /* the GMRES product's exchange (docs/SOLVER.md "One exchange per product") */
+  const char *exchange, *sum_direct;
   int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
   /* test hooks (PARASOL_TEST_HOOKS=hook[,hook...]) */
   long long kill_after;        /* kill-after=N: SIGKILL after N increments; -1: off */

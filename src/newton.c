@@ -292,6 +292,11 @@ static int newton_precond_setup(run_ctx *rc, int *fresh)
   } else {
     const int two = rc->so.precond == PRECOND_TWOLEVEL;
     ebe_precond_setup(&rc->pc, two ? PRECOND_BJACOBI : rc->so.precond, rc->e, rc->t, rc->n, rc->Dg, rc->fixed);
+    if (op_sum_mode(rc)) {   /* the solve runs in element mode: the ghosts' inverses too */
+      timing_start(PH_GMRES_HALO);
+      ebe_precond_localize(&rc->pc, rc->t);
+      timing_stop(PH_GMRES_HALO);
+    }
     /* reuse rule: the coarse space is kept across Newton iterations and increments and
      * rebuilt when a solve needs more than twice (+5) the iterations of the first solve
      * after its set-up, or stopped at the cap (docs/SOLVER.md) */
@@ -354,7 +359,16 @@ static int newton_correction(run_ctx *rc, newton_state *ns, int k, real rn, int 
    * its Givens estimate */
   gmres_opts go = {eta, 0.0, rc->so.restart, rc->so.max_gmres, 1, 1};
   gmres_result gr;
-  gmres_solve(&op, rc->gwork, rc->du, &go, gmres_workspace(rc, go.restart), &gr);
+  if (op_sum_mode(rc)) {
+    /* element mode, one exchange per product (run_ctx.h): the same du bits */
+    op_sum_localize(rc, rc->gwork);
+    memset(rc->sum_x, 0, (size_t)rc->nl * sizeof(real));
+    op = (gmres_op){rc->nl, op_apply_sum, op_precond_sum, op_dots, rc};
+    gmres_solve(&op, rc->sum_b, rc->sum_x, &go, gmres_workspace(rc, rc->nl, go.restart), &gr);
+    memcpy(rc->du, rc->sum_x, (size_t)n * sizeof(real));
+  } else {
+    gmres_solve(&op, rc->gwork, rc->du, &go, gmres_workspace(rc, n, go.restart), &gr);
+  }
   if (use_amg && !fresh && gr.reason == GMRES_DIVERGED_ITS) {
     /* a lagged hierarchy that left GMRES at its cap gives a poor Newton step: rebuild it
      * and solve again (the airbag's first 20 steps: 887 Newton iterations, 9 cut-backs and

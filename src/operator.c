@@ -5,9 +5,11 @@
 #include "gmres.h"
 #include "timing.h"
 #include "vec.h"
+#include "env.h"
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* ---------- system-mode vector helpers (owned dofs, global reductions) ---------- */
 
@@ -46,6 +48,65 @@ void op_apply(void *ctx, const real *x, real *y)
   timing_stop(PH_GMRES_HALO);
 #pragma omp simd
   for (lidx i = 0; i < n; i++) y[i] = fx[i] ? x[i] : yl[i] + Dg[i] * x[i];
+}
+
+/* ---------- GMRES in element mode: one exchange per product ---------- */
+
+int op_sum_mode(const run_ctx *rc)
+{
+  const int pc = rc->so.precond;
+  if (rc->t->nranks == 1 || (pc != PRECOND_JACOBI && pc != PRECOND_BJACOBI)) return 0;
+  const char *x = env()->exchange;
+  return !(x && !strcmp(x, "two"));
+}
+
+void op_sum_localize(run_ctx *rc, const real *b)
+{
+  const lidx nown = rc->n / 3, nloc = rc->nl / 3;
+  real *w = rc->sum9;
+  for (lidx l = 0; l < nown; l++)
+    for (int c = 0; c < 3; c++) {
+      w[9 * l + c] = b[3 * l + c];
+      w[9 * l + 3 + c] = rc->Dg[3 * l + c];
+      w[9 * l + 6 + c] = rc->fixed[3 * l + c];
+    }
+  timing_start(PH_GMRES_HALO);
+  comm_localize(rc->t, w, 9);
+  timing_stop(PH_GMRES_HALO);
+  for (lidx l = 0; l < nloc; l++)
+    for (int c = 0; c < 3; c++) {
+      rc->sum_b[3 * l + c] = w[9 * l + c];
+      rc->sum_Dg[3 * l + c] = w[9 * l + 3 + c];
+      rc->sum_fixed[3 * l + c] = w[9 * l + 6 + c] != 0.0;
+    }
+}
+
+void op_apply_sum(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  const lidx nl = rc->nl;
+  real *xl = rc->xl;
+  const real *Dg = rc->sum_Dg;
+  const unsigned char *fx = rc->sum_fixed;
+#pragma omp simd
+  for (lidx i = 0; i < nl; i++) xl[i] = fx[i] ? 0.0 : x[i];
+  timing_start(PH_GMRES_MATVEC);
+  if (rc->so.product == PRODUCT_ASSEMBLED) lbsr_apply(rc->lb, xl, y);
+  else ebe_apply(rc->e, xl, y);
+  timing_stop(PH_GMRES_MATVEC);
+  timing_start(PH_GMRES_HALO);
+  comm_sum(rc->t, y, 3);
+  timing_stop(PH_GMRES_HALO);
+#pragma omp simd
+  for (lidx i = 0; i < nl; i++) y[i] = fx[i] ? x[i] : y[i] + Dg[i] * x[i];
+}
+
+void op_precond_sum(void *ctx, const real *x, real *y)
+{
+  run_ctx *rc = ctx;
+  timing_start(PH_GMRES_PRECOND);
+  ebe_precond_apply_n(&rc->pc, rc->nl, x, y);
+  timing_stop(PH_GMRES_PRECOND);
 }
 
 void op_precond(void *ctx, const real *x, real *y)
@@ -94,10 +155,10 @@ void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real
 }
 
 
-/* GMRES's scratch for GMRES(restart) on the system dofs, grown on demand and kept */
-real *gmres_workspace(run_ctx *rc, int restart)
+/* GMRES's scratch for GMRES(restart) on vectors of n entries, grown on demand and kept */
+real *gmres_workspace(run_ctx *rc, lidx n, int restart)
 {
-  size_t need = gmres_work_size(rc->n, restart);
+  size_t need = gmres_work_size(n, restart);
   if (need > rc->gmres_work_n) {
     free(rc->gmres_work);
     rc->gmres_work = ps_malloc(need * sizeof(real));

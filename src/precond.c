@@ -41,7 +41,7 @@ void ebe_precond_setup(ebe_precond *p, int kind, ebe_ctx *e, comm_trace *t, lidx
   const lidx nloc = e->d->nloc;
   if (p->kind != kind || p->n != n) {
     free(p->inv);
-    p->inv = ps_malloc((size_t)(w / 3 * n + 1) * sizeof(real));
+    p->inv = ps_malloc((size_t)(w * nloc + 1) * sizeof(real));
     p->kind = kind;
     p->n = n;
   }
@@ -65,11 +65,18 @@ void ebe_precond_setup(ebe_precond *p, int kind, ebe_ctx *e, comm_trace *t, lidx
   }
 }
 
-void ebe_precond_apply(const ebe_precond *p, const real *x, real *y)
+void ebe_precond_localize(ebe_precond *p, comm_trace *t)
+{
+  comm_localize(t, p->inv, p->kind == PRECOND_BJACOBI ? 9 : 3);
+}
+
+void ebe_precond_apply(const ebe_precond *p, const real *x, real *y) { ebe_precond_apply_n(p, p->n, x, y); }
+
+void ebe_precond_apply_n(const ebe_precond *p, lidx len, const real *x, real *y)
 {
   const real *M = p->inv;
   if (p->kind == PRECOND_BJACOBI) {
-    for (lidx l = 0; 3 * l < p->n; l++) {
+    for (lidx l = 0; 3 * l < len; l++) {
       const real *b = M + 9 * l, *xl = x + 3 * l;
       real *yl = y + 3 * l;
       yl[0] = b[0] * xl[0] + b[1] * xl[1] + b[2] * xl[2];
@@ -77,7 +84,7 @@ void ebe_precond_apply(const ebe_precond *p, const real *x, real *y)
       yl[2] = b[6] * xl[0] + b[7] * xl[1] + b[8] * xl[2];
     }
   } else {
-    for (lidx i = 0; i < p->n; i++) y[i] = M[i] * x[i];
+    for (lidx i = 0; i < len; i++) y[i] = M[i] * x[i];
   }
 }
 

@@ -13,7 +13,9 @@
 typedef struct {
   int kind;            /* PRECOND_JACOBI or PRECOND_BJACOBI */
   lidx n;              /* system dofs, 3 per owned node */
-  real *inv;           /* jacobi: n inverse diagonals; bjacobi: 9 per owned node (row-major) */
+  real *inv;           /* jacobi: 1 inverse diagonal per dof, bjacobi: 9 per node (row-major);
+                        * room for every local node, set at the owned ones (the ghosts' after
+                        * ebe_precond_localize) */
   real *work;          /* element-mode scratch: 3 (jacobi) or 9 (bjacobi) per local node */
   lidx nwork;
   long long singular;  /* bjacobi: nodes whose block fell back to point Jacobi (all set-ups) */
@@ -23,8 +25,13 @@ typedef struct {
  * fixed flags (n system dofs). Collective (one globalize). */
 void ebe_precond_setup(ebe_precond *p, int kind, ebe_ctx *e, comm_trace *t, lidx n,
                        const real *Dg, const unsigned char *fixed);
-/* y = M^-1 x (local, no communication) */
+/* The owners' inverses at the ghosts too (one localize), for ebe_precond_apply_n over the
+ * element-mode dofs. Collective. */
+void ebe_precond_localize(ebe_precond *p, comm_trace *t);
+/* y = M^-1 x (local, no communication): the first n system dofs, or the first len dofs of
+ * element-mode vectors after ebe_precond_localize */
 void ebe_precond_apply(const ebe_precond *p, const real *x, real *y);
+void ebe_precond_apply_n(const ebe_precond *p, lidx len, const real *x, real *y);
 void ebe_precond_free(ebe_precond *p);
 
 /* out = inverse of the 3x3 block A (row-major) with dg added to its diagonal, rows and

@@ -138,7 +138,7 @@ void initial_acceleration(run_ctx *rc, real t, real ramp)
     gmres_op op = {rc->n, op_mass, op_mass_precond, op_dots, rc};
     gmres_opts go = {1e-13, 0.0, 30, 300, 0, 0};
     gmres_result gr;
-    gmres_solve(&op, rc->gwork, rc->a0, &go, gmres_workspace(rc, go.restart), &gr);
+    gmres_solve(&op, rc->gwork, rc->a0, &go, gmres_workspace(rc, rc->n, go.restart), &gr);
   }
   timing_stop(PH_INIT_ACCEL);
 }

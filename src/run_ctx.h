@@ -33,6 +33,9 @@ typedef struct {
   real *u0, *v0, *a0, *u1, *v1, *a1;  /* element mode */
   real *F, *xl, *yl;           /* element mode work */
   real *G, *du, *Q0, *Pn, *Dg, *gwork;  /* system mode */
+  real *sum_b, *sum_x, *sum_Dg;  /* element mode: GMRES's right-hand side and solution, Dg (op_sum_mode) */
+  unsigned char *sum_fixed;      /* element mode: the fixed flags */
+  real *sum9;                    /* 9 per local node: op_sum_localize's exchange */
   ebe_precond pc;              /* jacobi / bjacobi (element by element) */
   unsigned char *fixed;        /* system dofs: Dirichlet */
   real *fixval;
@@ -111,7 +114,18 @@ void op_dots(void *ctx, int nd, const real *const *x, const real *const *y, real
 /* The consistent mass (M_lumped + dM) and its lumped-diagonal preconditioner. */
 void op_mass(void *ctx, const real *x, real *y);
 void op_mass_precond(void *ctx, const real *x, real *y);
-real *gmres_workspace(run_ctx *rc, int restart);
+real *gmres_workspace(run_ctx *rc, lidx n, int restart);
+/* GMRES in element mode (docs/SOLVER.md "One exchange per product"): vectors at every local
+ * node, the ghosts' entries equal to their owners' (the same operations on the same values),
+ * dots over the owned dofs (op_dots), K_eff x finished by one interface sum (comm_sum) where
+ * op_apply localizes x and globalizes y: the same bits at the owned dofs, half the exchanges.
+ * op_sum_mode: whether a solve runs so (more than one rank, jacobi or bjacobi, PARASOL_EXCHANGE
+ * not "two"). op_sum_localize: sum_b, sum_Dg and sum_fixed at every local node from b, Dg and
+ * fixed at the owned ones (one localize). */
+int op_sum_mode(const run_ctx *rc);
+void op_sum_localize(run_ctx *rc, const real *b);
+void op_apply_sum(void *ctx, const real *x, real *y);
+void op_precond_sum(void *ctx, const real *x, real *y);
 void mass_product(run_ctx *rc, real *z, real *y);
 
 /* ---------- residual.c: loads, kinematics, the residual ---------- */
