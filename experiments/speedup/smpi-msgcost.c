@@ -4,9 +4,9 @@
  *   mode 0: N MPI_Allreduce (sum);
  *   mode 1: N halo-like exchanges with the NK ranks on either side of it in a ring (2 NK
  *           receives, 2 NK sends, one MPI_Waitall), the pattern of parasol's products.
- * `make` builds it with mpicc like every experiments/*/*.c (build/experiments/speedup/, a plain
- * MPI program); for SMPI build and run it with SimGrid's tools (the host time is what `date`
- * measures around smpirun):
+ * `make` builds it with mpicc like every benchmark source under experiments/ (a plain MPI
+ * program in build/experiments/speedup/); for SMPI build and run it with SimGrid's tools
+ * (the host time is what `date` measures around smpirun):
  *   smpicc -O2 -o /tmp/msgcost experiments/speedup/smpi-msgcost.c
  *   smpirun -np 128 -platform experiments/speedup/platforms/cluster128.xml -hostfile HOSTS \
  *     /tmp/msgcost N K MODE [NK] */
