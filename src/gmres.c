@@ -50,7 +50,9 @@
  * pass at all; 0.01 never fired there and guards the cases where it matters. The cost per
  * step against MGS: docs/SOLVER.md.
  *
- * Parallel. Vectors are system mode (n local entries); every inner product goes through
+ * Parallel. Vectors have n local entries (system mode, or element mode whose ghost entries
+ * the operators keep equal to their owners': the vector updates are element-wise, so the
+ * copies stay equal, and the caller's dots sum the owned part only); every inner product goes through
  * op->dots, which the caller makes global with one Allreduce per call, and every branch
  * depends only on those global values, so all ranks take the same path and call apply and
  * precond (which exchange halos) the same number of times. Vector updates use vec.c

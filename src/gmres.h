@@ -1,6 +1,8 @@
 /* gmres.h: restarted, right-preconditioned GMRES(m) (classical Gram-Schmidt, selective
  * reorthogonalization) on an
- * abstract distributed operator (vectors are system-mode, n local entries per rank). */
+ * abstract distributed operator: vectors of n local entries per rank, every inner product
+ * through op->dots (system mode, or element mode with the dots over the owned part:
+ * operator.c's one-exchange operators). */
 #ifndef PARASOL_GMRES_H
 #define PARASOL_GMRES_H
 
