@@ -29,15 +29,30 @@ static int cmp_by_gnode(const void *a, const void *b)
   return (x > y) - (x < y);
 }
 
-static int nbr_slot(const comm_trace *t, int q)
+/* The slot of rank q in the ascending neighbour list nbr[0 .. n), or -1. */
+static int slot_of_rank(const int *nbr, int n, int q)
 {
-  int lo = 0, hi = t->nnbr - 1;
+  int lo = 0, hi = n - 1;
   while (lo <= hi) {
     int mid = (lo + hi) / 2;
-    if (t->nbr[mid] == q) return mid;
-    if (t->nbr[mid] < q) lo = mid + 1; else hi = mid - 1;
+    if (nbr[mid] == q) return mid;
+    if (nbr[mid] < q) lo = mid + 1; else hi = mid - 1;
   }
   return -1;
+}
+
+static int nbr_slot(const comm_trace *t, int q) { return slot_of_rank(t->nbr, t->nnbr, q); }
+
+/* The distinct ranks of r[0 .. n) (sorted in place), ascending, into *out (the count returned). */
+static int distinct_ranks(int *r, lidx n, int **out)
+{
+  qsort(r, (size_t)n, sizeof *r, cmp_int);
+  int k = 0;
+  for (lidx i = 0; i < n; i++)
+    if (k == 0 || r[k - 1] != r[i]) r[k++] = r[i];
+  *out = ps_malloc((size_t)(k + 1) * sizeof **out);
+  memcpy(*out, r, (size_t)k * sizeof **out);
+  return k;
 }
 
 /* Whether every neighbour pair agrees on a set of lists (collective): to neighbour s this
@@ -95,10 +110,7 @@ int comm_trace_create(MPI_Comm comm, lidx nown, lidx nloc, const gidx *gnode,
   lidx nc = 0;
   for (lidx g = 0; g < nghost; g++) cand[nc++] = ghost_owner[g];
   for (lidx k = 0; k < ntouch; k++) cand[nc++] = own_ranks[k];
-  qsort(cand, (size_t)nc, sizeof *cand, cmp_int);
-  t->nbr = ps_malloc((size_t)(nc ? nc : 1) * sizeof *t->nbr);
-  for (lidx k = 0; k < nc; k++)
-    if (t->nnbr == 0 || t->nbr[t->nnbr - 1] != cand[k]) t->nbr[t->nnbr++] = cand[k];
+  t->nnbr = distinct_ranks(cand, nc, &t->nbr);
   free(cand);
 
   /* counts per neighbour, then CSR fill */
@@ -260,29 +272,6 @@ static int cmp_sum_ent(const void *a, const void *b)
   if (x->s != y->s) return (x->s > y->s) - (x->s < y->s);
   if (x->sec != y->sec) return x->sec - y->sec;
   return (x->g > y->g) - (x->g < y->g);
-}
-
-static int slot_of_rank(const int *nbr, int n, int q)
-{
-  int lo = 0, hi = n - 1;
-  while (lo <= hi) {
-    int mid = (lo + hi) / 2;
-    if (nbr[mid] == q) return mid;
-    if (nbr[mid] < q) lo = mid + 1; else hi = mid - 1;
-  }
-  return -1;
-}
-
-/* The distinct ranks of r[0 .. n), ascending, into *out (the count returned). */
-static int distinct_ranks(int *r, lidx n, int **out)
-{
-  qsort(r, (size_t)n, sizeof *r, cmp_int);
-  int k = 0;
-  for (lidx i = 0; i < n; i++)
-    if (k == 0 || r[k - 1] != r[i]) r[k++] = r[i];
-  *out = ps_malloc((size_t)(k + 1) * sizeof **out);
-  memcpy(*out, r, (size_t)k * sizeof **out);
-  return k;
 }
 
 /* Entries e[0 .. n) into CSR over neighbours (sorted by slot, section, global id): ptr and,
