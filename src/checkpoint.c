@@ -345,7 +345,7 @@ static int ckpt_check_meta(const char *path, const model *m, const ckpt_meta *c,
 }
 
 /* Rank-local: read and verify the whole file; *vals, *ft allocated on success. */
-static int ckpt_load(const char *path, const model *m, int nranks, ckpt_header *h, real **ft, real **vals)
+static int ckpt_load(const char *path, const model *m, ckpt_header *h, real **ft, real **vals)
 {
   *ft = NULL; *vals = NULL;
   int fd = open(path, O_RDONLY);
@@ -398,11 +398,9 @@ static int ckpt_load(const char *path, const model *m, int nranks, ckpt_header *
   if (!st && h->fingerprint != checkpoint_fingerprint(m))
     st = ps_error(PS_EINPUT, "%s was written for a different deck (model fingerprint differs: geometry, materials, "
                   "sections, loads, steps or output requests): refusing to restart", path);
-  if (!st && h->nranks < 1)
+  /* the writer's rank count is information only: the payload is in global node order */
+  if (!st && (h->nranks < 1 || h->nranks > CKPT_MAX_RANKS))
     st = ps_error(PS_EINPUT, "%s: corrupt checkpoint header: %lld ranks", path, h->nranks);
-  if (!st && h->nranks != nranks)
-    st = ps_error(PS_EINPUT, "%s was written by %lld ranks; restart it with mpirun -np %lld (this run has %d)", path,
-                  h->nranks, h->nranks, nranks);
   if (!st) st = ckpt_check_meta(path, m, &h->meta, *ft);
   for (unsigned long long i = 0; !st && i < nval; i++)
     if (!isfinite((*vals)[i]))
@@ -412,25 +410,26 @@ static int ckpt_load(const char *path, const model *m, int nranks, ckpt_header *
   return st;
 }
 
-int checkpoint_load(const char *path, const model *m, int nranks, ckpt_meta *meta, real **frame_times,
-                    real **vals)
+int checkpoint_load(const char *path, const model *m, ckpt_meta *meta, real **frame_times, real **vals,
+                    int *nranks_written)
 {
   ckpt_header h;
-  CALL(ckpt_load(path, m, nranks, &h, frame_times, vals));
+  CALL(ckpt_load(path, m, &h, frame_times, vals));
   *meta = h.meta;
+  if (nranks_written) *nranks_written = (int)h.nranks;
   return PS_OK;
 }
 
 int checkpoint_read(MPI_Comm comm, const char *path, const model *m, const decomp *d,
-                    ckpt_meta *meta, real **frame_times, real *u, real *v, real *a, real *q)
+                    ckpt_meta *meta, real **frame_times, real *u, real *v, real *a, real *q,
+                    int *nranks_written)
 {
-  int nranks;
-  MPI_Comm_size(comm, &nranks);
   ckpt_header h;
   real *ft = NULL, *vals = NULL;
-  int st = ckpt_load(path, m, nranks, &h, &ft, &vals);
+  int st = ckpt_load(path, m, &h, &ft, &vals);
   if (!st) {
     *meta = h.meta;
+    if (nranks_written) *nranks_written = (int)h.nranks;
     *frame_times = ft;
     for (lidx l = 0; l < d->nloc; l++) {
       const real *b = vals + 12 * (size_t)d->gnode[l];

@@ -2,14 +2,17 @@
  *
  * OUT/checkpoint-NNNNNNNN.bin (N = increments completed in the whole run), the last two
  * kept; a fresh run's first checkpoint and a restart remove those of later increments. Rank 0 gathers the owned nodes' values and writes one file (temporary name,
- * fsync, rename); on restart every rank reads it and keeps its local nodes.
+ * fsync, rename); on restart every rank reads it and keeps its local nodes. The payload is
+ * in global node order, so any rank count may resume it: the one that wrote it gives the
+ * uninterrupted run's bits, another rank count the same run to the solver's tolerance (the
+ * partition changes the order of the sums, as it does in a fresh run).
  *
  * Layout (version 2, native byte order): ckpt_header, then nframe doubles (the frame
  * times), then 12 doubles per global node (u, v, a, q). header.crc is the CRC-32C
  * (Castagnoli) of the header with crc = 0, followed by the payload. A reader refuses,
  * with a message: a file that is not a regular file of exactly header + payload bytes, a
- * wrong magic or version, a checksum that differs, another deck (the fingerprint) or rank
- * count, and any header field out of its range (step, inc <= total_inc, 0 <= t <= the
+ * wrong magic or version, a checksum that differs, another deck (the fingerprint), and
+ * any header field out of its range (writer's ranks in [1, CKPT_MAX_RANKS], step, inc <= total_inc, 0 <= t <= the
  * step time, 0 < dt <= max(step time, dt_max), counters >= 0, nframe, nhist, each
  * history size), non-finite frame times or state values. */
 #ifndef PARASOL_CHECKPOINT_H
@@ -37,6 +40,7 @@ typedef struct {
 
 #define CKPT_MAGIC 0x4b43504c4f534150ULL /* "PASOLPCK" */
 #define CKPT_VERSION 2                   /* 1: no checksum, no header_bytes */
+#define CKPT_MAX_RANKS (1 << 24)         /* a writer's rank count beyond this is a corrupt header */
 
 typedef struct {
   unsigned long long magic, version, fingerprint;
@@ -68,14 +72,17 @@ unsigned long long checkpoint_fingerprint(const model *m);
 int checkpoint_write(MPI_Comm comm, const char *outdir, const model *m, const decomp *d,
                      const ckpt_meta *meta, const real *frame_times, const real *u, const real *v,
                      const real *a, const real *q, char *written, size_t nwritten);
-/* Rank-local, no MPI call: read and verify path as checkpoint_read does on every rank
- * (for nranks ranks). On success *meta, *frame_times (nframe) and *vals (12 per global
- * node: u, v, a, q) are filled, the two arrays malloc'ed; on failure both are NULL. */
-int checkpoint_load(const char *path, const model *m, int nranks, ckpt_meta *meta, real **frame_times,
-                    real **vals);
-/* Collective. Fills meta, *frame_times (malloc'ed, nframe entries) and the local values. */
+/* Rank-local, no MPI call: read and verify path as checkpoint_read does on every rank.
+ * On success *meta, *frame_times (nframe) and *vals (12 per global node: u, v, a, q) are
+ * filled, the two arrays malloc'ed, and *nranks_written (if not NULL) is the writer's rank
+ * count; on failure both arrays are NULL. */
+int checkpoint_load(const char *path, const model *m, ckpt_meta *meta, real **frame_times, real **vals,
+                    int *nranks_written);
+/* Collective. Fills meta, *frame_times (malloc'ed, nframe entries), the local values and
+ * *nranks_written (if not NULL: the rank count that wrote the file). */
 int checkpoint_read(MPI_Comm comm, const char *path, const model *m, const decomp *d,
-                    ckpt_meta *meta, real **frame_times, real *u, real *v, real *a, real *q);
+                    ckpt_meta *meta, real **frame_times, real *u, real *v, real *a, real *q,
+                    int *nranks_written);
 /* Rank 0, a restart from the checkpoint of run increment inc (history_resume): remove the
  * checkpoints in outdir of later increments (also .tmp), which belong to the abandoned run,
  * and continue the rotation from inc. 0, or PS_EINPUT. */

@@ -310,8 +310,12 @@ static int run_outputs_open(run_ctx *rc)
 static int run_restart(run_ctx *rc, ckpt_meta *rs, solver_summary *sum)
 {
   real *ft = NULL;
+  int writer = 0;
   timing_start(PH_IO);
-  int err = checkpoint_read(rc->comm, rc->o->restart, rc->m, rc->d, rs, &ft, rc->u0, rc->v0, rc->a0, rc->Q0);
+  int err = checkpoint_read(rc->comm, rc->o->restart, rc->m, rc->d, rs, &ft, rc->u0, rc->v0, rc->a0, rc->Q0, &writer);
+  if (!err && writer != rc->d->nranks && rc->rank == 0 && !rc->o->quiet)
+    printf("restart:   %s was written by %d rank%s, resumed on %d: the run goes on to the solver's tolerance, "
+           "not bit for bit\n", rc->o->restart, writer, writer == 1 ? "" : "s", rc->d->nranks);
   timing_stop(PH_IO);
   if (err) return err;
   rc->frame = rc->nframe_cap = rs->nframe;
@@ -403,6 +407,7 @@ static int step_open_outputs(run_ctx *rc, step_run *sr, int resuming, const ckpt
   if (st->nprint) memcpy(pr + m->nprint, st->prints, (size_t)st->nprint * sizeof *pr);
   timing_start(PH_IO);
   if (resuming && rc->rank == 0) err = history_resume(m, o->outdir, rs, sr->time_total + rs->t);
+  if (!err && resuming && rc->rank == 0) err = vtk_prune_pieces(o->outdir, rs->nframe, rc->d->nranks);
   MPI_Bcast(&err, 1, MPI_INT, 0, rc->comm);
   if (!err && np > CKPT_MAX_HIST && o->checkpoint_every > 0)
     err = ps_error(PS_EINPUT, "checkpoints keep at most %d *NODE PRINT files per step; this step has %d",

@@ -65,7 +65,7 @@ static const char *usage_run =
   "  --tangent NAME        fresh|kept|auto Newton matrices (default: the deck's, else auto)\n"
   "  --mass NAME           lumped|consistent (default: the deck's, else lumped)\n"
   "  --checkpoint-every N  write a checkpoint every N increments\n"
-  "  --restart FILE        resume from a checkpoint (same deck, --out and rank count)\n"
+  "  --restart FILE        resume from a checkpoint (same deck and --out; any rank count)\n"
   "  --timing-json FILE    the timing record as JSON (its directory made like --out's)\n"
   "  --progress            one progress line per increment on stderr (default: one line\n"
   "                        rewritten in place when stderr is a terminal)\n"

@@ -21,6 +21,7 @@
 #include "error.h"
 #include "kernel.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <inttypes.h>
@@ -465,6 +466,33 @@ int vtk_write_pvtu(const char *outdir, int frame, int nranks)
 done:
   free(path);
   free(tmp);
+  return rc;
+}
+
+int vtk_prune_pieces(const char *outdir, int first, int nranks)
+{
+  char *fdir = vtk_path("%s/frames", outdir, 0, 0);
+  DIR *dir = opendir(fdir);
+  int rc = 0;
+  if (!dir) {
+    if (errno != ENOENT) rc = ps_error(PS_EINPUT, "cannot read %s: %s", fdir, strerror(errno));
+    free(fdir);
+    return rc;
+  }
+  struct dirent *de;
+  while (!rc && (de = readdir(dir))) {
+    int f, r, n = 0;
+    /* exactly frame-FFFFFF-rRRRR.vtu: the names vtk_write_piece gives */
+    if (sscanf(de->d_name, "frame-%6d-r%4d.vtu%n", &f, &r, &n) != 2 || n != (int)strlen(de->d_name) ||
+        strlen(de->d_name) != strlen("frame-000000-r0000.vtu") || f < first || r < nranks)
+      continue;
+    char *path = vtk_path("%s/frames/frame-%06d-r%04d.vtu", outdir, f, r);
+    if (unlink(path) != 0 && errno != ENOENT)
+      rc = ps_error(PS_EINPUT, "cannot remove %s, a frame piece of a run on more ranks: %s", path, strerror(errno));
+    free(path);
+  }
+  closedir(dir);
+  free(fdir);
   return rc;
 }
 

@@ -28,6 +28,11 @@ typedef struct {
 int vtk_write_piece(const char *outdir, int frame, const vtk_piece *p);
 /* Rank 0 only: OUT/frames/frame-FFFFFF.pvtu naming nranks pieces. */
 int vtk_write_pvtu(const char *outdir, int frame, int nranks);
+/* Rank 0 only, a restart on nranks ranks from frame first on: remove the pieces
+ * OUT/frames/frame-FFFFFF-rRRRR.vtu with FFFFFF >= first and RRRR >= nranks, which a run
+ * on more ranks left past its checkpoint and no frame this run writes names. Returns 0 or
+ * PS_EINPUT with a message (a piece that cannot be removed); no frames directory is 0. */
+int vtk_prune_pieces(const char *outdir, int first, int nranks);
 /* Rank 0 only: rewrite OUT/run.pvd with frames 0..nframes-1 at times[]. */
 int vtk_write_pvd(const char *outdir, int nframes, const real *times);
 /* The time a frame shows (TimeValue, run.pvd): t rounded to 12 significant digits, so the

@@ -4,7 +4,11 @@
 # (--tangent kept) across a checkpoint of the settled bag (increment 180 of 200, where
 # nearly every increment solves with kept matrices: a checkpoint forgets them, the
 # continuing run too, so both go on alike); only the last two checkpoints are kept; a
-# checkpoint from another deck or another rank count is refused with a clear message.
+# 2-rank checkpoint resumed on 1 rank and a 1-rank one on 2 say so and end within 1e-7
+# (relative to the largest displacement) of the uninterrupted run on the new rank count,
+# with the same rows, and the resumed frames name only pieces that exist, the 2-rank
+# pieces past the checkpoint removed; a checkpoint from another deck is refused with a
+# clear message.
 . tests/lib/common.sh
 "$PARASOL" gen airbag --n 8 --steps 24 --print 1 --output-frequency 4 > "$T/bag.inp" || fail "gen"
 for np in 1 2; do
@@ -30,10 +34,31 @@ $run --out "$T/kcut" --restart "$T/kcut/checkpoint-00000180.bin" || fail "kept: 
 cmp "$T/kfull/history-CENTER.csv" "$T/kcut/history-CENTER.csv" || fail "kept: histories differ after the restart"
 k=$(sed -n 's/.*"kept_solves": *\([0-9]*\).*/\1/p' "$T/kept.json")
 [ -n "$k" ] && [ "$k" -gt 0 ] || fail "--tangent kept: kept_solves '$k', want > 0 (else the case tests nothing)"
+# another rank count: the histories agree to the solver's tolerance, not bit for bit
+hist_close() { # A B: same rows and times, displacements within 1e-7 of B's largest
+  awk -F, 'NR == FNR { if (FNR > 1) { a[FNR] = $0 } ; na = FNR; next }
+           FNR > 1 { nb = FNR; split(a[FNR], x, ","); if (x[1] != $1 || x[2] != $2) bad = 1
+                     for (i = 3; i <= NF; i++) { d = x[i] - $i; if (d < 0) d = -d; if (d > dm) dm = d
+                                                 v = $i < 0 ? -$i : $i; if (v > um) um = v } }
+           END { exit !(na == nb && !bad && um > 0 && dm <= 1e-7 * um) }' "$1" "$2"
+}
+for pair in "2 1" "1 2"; do
+  set -- $pair; from=$1; to=$2
+  cp -r "$T/full$from" "$T/x$from$to"
+  mpirun --oversubscribe -np "$to" "$PARASOL" run "$T/bag.inp" --out "$T/x$from$to" \
+    --restart "$T/x$from$to/checkpoint-00000015.bin" > "$T/log" 2>&1 || fail "$from -> $to ranks: restart: $(tail -3 "$T/log")"
+  grep -q "written by $from rank.*, resumed on $to" "$T/log" || fail "$from -> $to ranks: no note of the rank counts"
+  hist_close "$T/x$from$to/history-CENTER.csv" "$T/full$to/history-CENTER.csv" \
+    || fail "$from -> $to ranks: the history is not the $to-rank run's to 1e-7"
+  for v in "$T/x$from$to"/frames/*.pvtu; do
+    for piece in $(sed -n 's/.*Source="\([^"]*\)".*/\1/p' "$v"); do
+      [ -f "$T/x$from$to/frames/$piece" ] || fail "$from -> $to ranks: $(basename "$v") names a missing $piece"
+    done
+  done
+done
+[ -f "$T/x21/frames/frame-000003-r0001.vtu" ] || fail "2 -> 1 ranks: a piece of a frame before the checkpoint went"
+ls "$T/x21/frames" | grep -q 'frame-00000[4-6]-r0001' && fail "2 -> 1 ranks: pieces past the checkpoint left: $(ls "$T/x21/frames")"
 # refusals
-mpirun --oversubscribe -np 2 "$PARASOL" run "$T/bag.inp" --quiet --out "$T/x" --restart "$T/cut1/checkpoint-00000020.bin" 2> "$T/err" \
-  && fail "a 1-rank checkpoint was accepted by 2 ranks"
-grep -q "written by 1 ranks" "$T/err" || fail "rank-count message: $(cat "$T/err")"
 sed 's/^1, -0.1524, -0.1524, 0$/1, -0.1525, -0.1524, 0/' "$T/bag.inp" > "$T/other.inp"
 cmp -s "$T/bag.inp" "$T/other.inp" && fail "could not make a different deck"
 "$PARASOL" run "$T/other.inp" --quiet --out "$T/y" --restart "$T/cut1/checkpoint-00000020.bin" 2> "$T/err"

@@ -40,7 +40,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
   free(b);
   ckpt_meta meta;
   real *ft = NULL, *vals = NULL;
-  int rc = checkpoint_load(path, &m, 1, &meta, &ft, &vals);
+  int rc = checkpoint_load(path, &m, &meta, &ft, &vals, NULL);
   if (rc != PS_OK && (rc != PS_EINPUT || !strstr(ps_errmsg(), path))) abort();
   if (rc == PS_OK) {
     if (!(meta.dt > 0) || !isfinite(meta.t) || meta.total_inc < 0 || meta.nframe < 0 || !ft || !vals) abort();
