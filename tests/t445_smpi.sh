@@ -110,12 +110,17 @@ fi
 
 # the reduced sweep: 2 scenes x 2 strategies x 3 rank counts = 12 runs
 o="$dir/sweep"
-OUT=$o RANKS="1 2 4" STRATEGIES="block weighted" AIRBAG_ARGS="--n 4 --steps 3" \
+OUT=$o RANKS="1 2 4" STRATEGIES="block weighted" AIRBAG_ARGS="--n 4 --steps 4" AIRBAG_START=2 \
   G12_ARGS="--gores 8 --radial 3 --line-elements 2 --steps 1 --auto 0" PARASOL=$PARASOL SMPI_PARASOL=$SMPI_PARASOL \
   timeout 900 sh experiments/speedup/smpi.sh > "$dir/sweep.log" 2>&1 || { err "smpi.sh reduced sweep failed"; tail -8 "$dir/sweep.log"; }
 [ "$(tail -n +2 "$o/smpi.csv" 2>/dev/null | wc -l)" -eq 12 ] || err "smpi.sh: $(tail -n +2 "$o/smpi.csv" | wc -l) CSV rows, not 12"
 [ "$(ls "$o"/runs/*.txt 2>/dev/null | wc -l)" -eq 12 ] || err "smpi.sh: not 12 reports in runs/"
 for t in "$o"/runs/*.txt; do grep -q '^Total ' "$t" || err "smpi.sh: $(basename "$t") has no Table 2"; done
+# the airbag's window: increments 3-4 resumed from the 1-rank checkpoint of increment 2 at
+# every rank count (the report says so off 1 rank), so each airbag row counts 2 increments
+awk -F, 'NR > 1 && $2 == "airbag" { n++; if ($5 != 2) bad = 1 } END { exit bad || n != 6 }' "$o/smpi.csv" ||
+  err "smpi.sh: the airbag rows do not time increments 3-4 alone (AIRBAG_START=2)"
+grep -q "written by 1 rank, resumed on 4" "$o/runs/airbag-weighted-4.txt" || err "smpi.sh: airbag P = 4 did not resume the start's checkpoint"
 # speed-ups are against the mean of the scene's P = 1 runs: their T(P=1)/mean averages to 1
 awk -F, 'NR > 1 && $4 == 1 { n[$2]++; r[$2] += 1 / $5; if ($14 != 2) bad = 1 }
   END { for (k in n) { m = r[k] / n[k]; if (m < 0.999 || m > 1.001) bad = 1 }; exit bad || length(n) != 2 }' "$o/speedup.csv" ||

@@ -10,6 +10,7 @@
 # pieces past the checkpoint removed; a checkpoint from another deck is refused with a
 # clear message.
 . tests/lib/common.sh
+. tests/lib/hist_cmp.sh
 "$PARASOL" gen airbag --n 8 --steps 24 --print 1 --output-frequency 4 > "$T/bag.inp" || fail "gen"
 for np in 1 2; do
   run="mpirun --oversubscribe -np $np $PARASOL run $T/bag.inp --quiet --checkpoint-every 5"
@@ -35,21 +36,14 @@ cmp "$T/kfull/history-CENTER.csv" "$T/kcut/history-CENTER.csv" || fail "kept: hi
 k=$(sed -n 's/.*"kept_solves": *\([0-9]*\).*/\1/p' "$T/kept.json")
 [ -n "$k" ] && [ "$k" -gt 0 ] || fail "--tangent kept: kept_solves '$k', want > 0 (else the case tests nothing)"
 # another rank count: the histories agree to the solver's tolerance, not bit for bit
-hist_close() { # A B: same rows and times, displacements within 1e-7 of B's largest
-  awk -F, 'NR == FNR { if (FNR > 1) { a[FNR] = $0 } ; na = FNR; next }
-           FNR > 1 { nb = FNR; split(a[FNR], x, ","); if (x[1] != $1 || x[2] != $2) bad = 1
-                     for (i = 3; i <= NF; i++) { d = x[i] - $i; if (d < 0) d = -d; if (d > dm) dm = d
-                                                 v = $i < 0 ? -$i : $i; if (v > um) um = v } }
-           END { exit !(na == nb && !bad && um > 0 && dm <= 1e-7 * um) }' "$1" "$2"
-}
 for pair in "2 1" "1 2"; do
   set -- $pair; from=$1; to=$2
   cp -r "$T/full$from" "$T/x$from$to"
   mpirun --oversubscribe -np "$to" "$PARASOL" run "$T/bag.inp" --out "$T/x$from$to" \
     --restart "$T/x$from$to/checkpoint-00000015.bin" > "$T/log" 2>&1 || fail "$from -> $to ranks: restart: $(tail -3 "$T/log")"
   grep -q "written by $from rank.*, resumed on $to" "$T/log" || fail "$from -> $to ranks: no note of the rank counts"
-  hist_close "$T/x$from$to/history-CENTER.csv" "$T/full$to/history-CENTER.csv" \
-    || fail "$from -> $to ranks: the history is not the $to-rank run's to 1e-7"
+  cmp_hist "$T/full$to/history-CENTER.csv" "$T/x$from$to/history-CENTER.csv" 1e-7 > "$T/cmp" \
+    || fail "$from -> $to ranks: the history is not the $to-rank run's to 1e-7: $(cat "$T/cmp")"
   for v in "$T/x$from$to"/frames/*.pvtu; do
     for piece in $(sed -n 's/.*Source="\([^"]*\)".*/\1/p' "$v"); do
       [ -f "$T/x$from$to/frames/$piece" ] || fail "$from -> $to ranks: $(basename "$v") names a missing $piece"

@@ -45,3 +45,26 @@ smpi_hosts() {
   sed -n 's/.*prefix="\([^"]*\)".*radical="0-\([0-9]*\)".*suffix="\([^"]*\)".*/\1 \2 \3/p' "$1" | head -1 |
     { read -r pre last suf; i=0; while [ "$i" -le "$last" ]; do echo "$pre$i$suf"; i=$((i + 1)); done; }
 }
+# A scene's measured window can start inside the run (AIRBAG_START, G12_START: increments
+# run before it). start_prepare DECK N DIR [RUN OPTIONS...] runs build/parasol on 1 rank
+# (Open MPI build, 1 thread) to a checkpoint at increment N and keeps that run's OUT in DIR
+# (histories, logs, checkpoint-N), reused while DIR/deck.inp equals DECK; every measured run
+# then resumes a copy of DIR (start_copy), on any rank count and in either build, so all the
+# rank counts and strategies time the same increments from the same state. The run goes on
+# past N to the deck's end (checkpoints are every N, the last two kept): N must exceed a
+# third of the deck's increments.
+start_ckpt() { printf 'checkpoint-%08d.bin' "$1"; }
+start_prepare() {
+  _deck=$1; _n=$2; _dir=$3; shift 3
+  if [ -s "$_dir/$(start_ckpt "$_n")" ] && cmp -s "$_deck" "$_dir/deck.inp"; then return 0; fi
+  rm -rf "$_dir" "$_dir.tmp"; mkdir -p "$_dir.tmp"; cp "$_deck" "$_dir.tmp/deck.inp"
+  echo "$0: the start of $(basename "$_deck"): $_n increments on 1 rank, checkpointed ($_dir)" >&2
+  OMP_NUM_THREADS=1 "$PARASOL" run "$_dir.tmp/deck.inp" --out "$_dir.tmp" --threads 1 --quiet --checkpoint-every "$_n" "$@" \
+    > "$_dir.tmp/start.log" 2>&1 || { echo "$0: the start run failed:" >&2; tail -3 "$_dir.tmp/start.log" >&2; return 1; }
+  [ -s "$_dir.tmp/$(start_ckpt "$_n")" ] || { echo "$0: no $(start_ckpt "$_n") (the start must exceed a third of the deck's increments)" >&2; return 1; }
+  mv "$_dir.tmp" "$_dir"
+}
+# start_copy DIR N RUNOUT: a fresh copy of DIR as RUNOUT; prints the --restart option for it
+start_copy() {
+  rm -rf "$3"; cp -r "$1" "$3"; printf -- '--restart %s/%s' "$3" "$(start_ckpt "$2")"
+}

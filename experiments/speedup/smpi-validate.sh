@@ -11,14 +11,17 @@
 #          with L = 1e-6 s, B = 12.5e9 B/s (cluster128's figures)
 # Each pair is run REPEAT times (default 2) to show the host's noise. Writes
 # results/smpi-validate.csv (one row per run) and results/smpi-validate.txt (the ratios).
-#   SCENES="g12 airbag"  G12_ARGS="--steps 10 --auto 0"  AIRBAG_ARGS="--n 50 --steps 50"
+#   SCENES="g12 airbag"  G12_ARGS="--steps 10 --auto 0"  G12_START=0
+#   AIRBAG_ARGS="--n 50 --steps 200"  AIRBAG_START=150 (smpi.sh's window: every run resumes the
+#   1-rank checkpoint of increment 150, common.sh's start_prepare)
 #   OPTS="--precond bjacobi --balance weighted"  REPEAT=2  PLATFORM=cluster128  OUT=results
 set -eu
 here=$(cd "$(dirname "$0")" && pwd); root=$(cd "$here/../.." && pwd)
 . "$root/experiments/speedup/common.sh"
 SMPI_PARASOL=${SMPI_PARASOL:-$root/build-smpi/parasol}
 [ -x "$SMPI_PARASOL" ] || { echo "$0: $SMPI_PARASOL not built (make smpi)" >&2; exit 1; }
-SCENES=${SCENES:-g12 airbag}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}; AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 50}
+SCENES=${SCENES:-g12 airbag}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}; AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 200}
+G12_START=${G12_START:-0}; AIRBAG_START=${AIRBAG_START:-150}
 OPTS=${OPTS:---precond bjacobi --balance weighted}; REPEAT=${REPEAT:-2}; PLATFORM=${PLATFORM:-cluster128}
 OUT=${OUT:-$here/results}; LAT=1e-6; BW=12.5e9
 pf=$here/platforms/$PLATFORM.xml
@@ -37,21 +40,26 @@ row() {
      ($l0 | tonumber), ($l1 | tonumber), .commit, .date] | @csv' "$5" | tr -d '"' >> "$csv"
 }
 for scene in $SCENES; do
-  case $scene in airbag) args=$AIRBAG_ARGS ;; g12) args=$G12_ARGS ;; *) echo "unknown scene $scene" >&2; exit 1 ;; esac
+  case $scene in airbag) args=$AIRBAG_ARGS; start=$AIRBAG_START ;; g12) args=$G12_ARGS; start=$G12_START ;;
+    *) echo "unknown scene $scene" >&2; exit 1 ;; esac
   # shellcheck disable=SC2086
   "$PARASOL" gen "$scene" $args > "$tmp/$scene.inp"
+  # shellcheck disable=SC2086
+  [ "$start" -gt 0 ] && { start_prepare "$tmp/$scene.inp" "$start" "$tmp/start-$scene" $OPTS || exit 1; }
   rep=1
   while [ "$rep" -le "$REPEAT" ]; do
     for P in 1 2; do
+      rs=""; [ "$start" -gt 0 ] && rs=$(start_copy "$tmp/start-$scene" "$start" "$tmp/o")
       l0=$(load1)
       # shellcheck disable=SC2086
-      mpirun --oversubscribe -np "$P" "$PARASOL" run "$tmp/$scene.inp" --out "$tmp/o" --quiet --threads 1 $OPTS \
+      mpirun --oversubscribe -np "$P" "$PARASOL" run "$tmp/$scene.inp" --out "$tmp/o" --quiet --threads 1 $OPTS $rs \
         --timing-json "$tmp/r.json" > "$tmp/log" 2>&1 || { echo "real $scene P=$P failed" >&2; tail -3 "$tmp/log" >&2; exit 1; }
       row "$scene" "$P" real "$rep" "$tmp/r.json" "$l0"
+      rs=""; [ "$start" -gt 0 ] && rs=$(start_copy "$tmp/start-$scene" "$start" "$tmp/o")
       l0=$(load1)
       # shellcheck disable=SC2086
       smpirun_b -np "$P" -platform "$pf" -hostfile "$tmp/hosts" --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
-        "$SMPI_PARASOL" run "$tmp/$scene.inp" --out "$tmp/o" --quiet $OPTS --timing-json "$tmp/s.json" > "$tmp/log" 2>&1 ||
+        "$SMPI_PARASOL" run "$tmp/$scene.inp" --out "$tmp/o" --quiet $OPTS $rs --timing-json "$tmp/s.json" > "$tmp/log" 2>&1 ||
         { echo "smpi $scene P=$P failed" >&2; tail -3 "$tmp/log" >&2; exit 1; }
       row "$scene" "$P" smpi "$rep" "$tmp/s.json" "$l0"
       echo "  $scene P=$P rep $rep: real wall $(jphase "$tmp/r.json" Total wall_max) s, smpi $(jphase "$tmp/s.json" Total wall_max) s (load $(load1))" >&2
@@ -76,7 +84,7 @@ awk -F, -v lat="$LAT" -v bw="$BW" 'NR == 1 { next }
 { echo; echo "real = mpirun on this machine (Total wall, max over ranks; cpu = Total CPU max over ranks, MPI waits carved out),"
   echo "smpi = smpirun on platforms/$PLATFORM.xml (simulated Total wall; busy = simulated Total with the waits carved out, max over ranks),"
   echo "model = real cpu + run.sh's latency-bandwidth term (L = $LAT s, B = $BW B/s); means over $REPEAT repeats; options: $OPTS"
-  echo "decks: g12 = gen g12 $G12_ARGS; airbag = gen airbag $AIRBAG_ARGS"
+  echo "decks: g12 = gen g12 $G12_ARGS (from increment $G12_START); airbag = gen airbag $AIRBAG_ARGS (from increment $AIRBAG_START)"
   echo "command: sh experiments/speedup/smpi-validate.sh (SCENES=\"$SCENES\" REPEAT=$REPEAT); $(date -u '+%F %T') UTC on $(hostname), $(getconf _NPROCESSORS_ONLN) cores"
   echo "commit: $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown)"; } >> "$OUT/smpi-validate.txt"
 cat "$OUT/smpi-validate.txt" >&2

@@ -9,7 +9,9 @@
 # the scene's P = 1 runs) and the plots (smpi-plot.sh).
 #   PLATFORM=cluster128 (platforms/NAME.xml, or a path)   RANKS="1 2 4 8 16 32 64 128"
 #   SCENES="airbag g12" (empty: no runs, only the CSV, speed-ups and plots again from OUT/runs)   STRATEGIES="block metis weighted multi calibrated" (any --balance name)
-#   AIRBAG_ARGS="--n 50 --steps 50"   G12_ARGS="--steps 10 --auto 0" (the study's 10 steps)
+#   AIRBAG_ARGS="--n 50 --steps 200" AIRBAG_START=150 (the window timed: increments 151-200, whose
+#   Newton and GMRES mix is the whole 500-increment run's; common.sh's start_prepare)
+#   G12_ARGS="--steps 10 --auto 0" G12_START=0 (the study's 10 steps from the unstressed state)
 #   PRECOND=bjacobi (explicit: the SMPI build has no AMG to fall back to)   RUN_ARGS="" (more run options)
 #   OUT=results/smpi-PLATFORM   WEIGHTS=OUT/weights.txt (parasol calibrate writes it when missing)
 #   CALIBRATE_SECONDS=2   RESUME=1 (skip runs whose JSON is there)   PLOT=1
@@ -25,7 +27,8 @@ case $PLATFORM in */*) pf=$PLATFORM; pname=$(basename "$PLATFORM" .xml) ;; *) pf
 [ -f "$pf" ] || { echo "$0: no platform $pf" >&2; exit 1; }
 SCENES=${SCENES-airbag g12}; RANKS=${RANKS:-1 2 4 8 16 32 64 128}
 STRATEGIES=${STRATEGIES:-block metis weighted multi calibrated}
-AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 50}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
+AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 200}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
+AIRBAG_START=${AIRBAG_START:-150}; G12_START=${G12_START:-0}
 PRECOND=${PRECOND:-bjacobi}; RUN_ARGS=${RUN_ARGS:-}
 STRATEGIES_ORDER="block metis weighted weighted-fit multi calibrated rcb sfc"   # experiments/plotlib.sh's
 OUT=${OUT:-$here/results/smpi-$pname}; WEIGHTS=${WEIGHTS:-$OUT/weights.txt}
@@ -55,7 +58,7 @@ row() {
     (ph("Total")) as $t | (ph("Matrices generation and assemblage")) as $m | (ph("GMRES solver")) as $g |
     ([.per_rank[].wait_cpu] | add / length) as $w |
     ([.phases[] | select(.parent == null and .name != "Total") | .wall_avg] | add) as $rows |
-    [$pf, $sc, $st, .ranks, .steps, .counts.newton_iterations, .counts.gmres_iterations,
+    [$pf, $sc, $st, .ranks, (.counts.steps // .steps), .counts.newton_iterations, .counts.gmres_iterations,
      $t.wall_max, $t.cpu_max, $t.cpu_avg, $m.wall_max, $m.cpu_max, $m.cpu_avg,
      $g.wall_max, $g.cpu_max, $g.cpu_avg, $w,
      ((ph("halo exchange") | .wall_avg) // 0), ((ph("Allreduce of dots and norms") | .wall_avg) // 0),
@@ -68,21 +71,25 @@ row() {
 }
 
 for scene in $SCENES; do
-  case $scene in airbag) args=$AIRBAG_ARGS ;; g12) args=$G12_ARGS ;; *) echo "unknown scene $scene" >&2; exit 1 ;; esac
+  case $scene in airbag) args=$AIRBAG_ARGS; start=$AIRBAG_START ;; g12) args=$G12_ARGS; start=$G12_START ;;
+    *) echo "unknown scene $scene" >&2; exit 1 ;; esac
   # shellcheck disable=SC2086
   "$PARASOL" gen "$scene" $args > "$tmp/$scene.inp"
   # replaced only when it changes, and by a rename: another sweep into OUT may be reading it
   cmp -s "$tmp/$scene.inp" "$OUT/$scene.inp" || { cp "$tmp/$scene.inp" "$OUT/.$scene.inp.$$" && mv "$OUT/.$scene.inp.$$" "$OUT/$scene.inp"; }
+  # shellcheck disable=SC2086
+  [ "$start" -gt 0 ] && { start_prepare "$OUT/$scene.inp" "$start" "$OUT/start-$scene" --precond "$PRECOND" $RUN_ARGS || exit 1; }
   for strat in $STRATEGIES; do
     wa=""; [ "$strat" = calibrated ] && wa="--weights $WEIGHTS"
     for P in $RANKS; do
       [ "$P" -le "$nhost" ] || { echo "smpi.sh: $pname has $nhost hosts, P=$P skipped" >&2; continue; }
       base=$OUT/runs/$scene-$strat-$P
       [ "$RESUME" = 1 ] && [ -s "$base.json" ] && continue
+      rs=""; [ "$start" -gt 0 ] && rs=$(start_copy "$OUT/start-$scene" "$start" "$tmp/o")
       t0=$(date +%s.%N)
       # shellcheck disable=SC2086
       if ! smpirun_b -np "$P" -platform "$pf" -hostfile "$tmp/hosts" --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
-           "$SMPI_PARASOL" run "$OUT/$scene.inp" --out "$tmp/o" --balance "$strat" --precond "$PRECOND" $wa $RUN_ARGS \
+           "$SMPI_PARASOL" run "$OUT/$scene.inp" --out "$tmp/o" --balance "$strat" --precond "$PRECOND" $wa $RUN_ARGS $rs \
            --timing-json "$base.json" > "$base.txt" 2> "$tmp/err"; then
         echo "smpi.sh: $scene $strat P=$P failed:" >&2; tail -5 "$tmp/err" >&2; rm -f "$base.json"; continue
       fi
@@ -119,7 +126,7 @@ awk -F, -v OFS=, 'NR == 1 { next }
 # (SCENES empty: CSV and plots again), so a redraw does not overwrite what the runs were
 { if [ -z "$SCENES" ] && [ -s "$OUT/run-info.txt" ]; then sed -n '/^runs: /q; p' "$OUT/run-info.txt"
   else
-  echo "platform=$pname ($pf)"; echo "scenes=$SCENES; airbag=$AIRBAG_ARGS; g12=$G12_ARGS; precond=$PRECOND; run_args=$RUN_ARGS"
+  echo "platform=$pname ($pf)"; echo "scenes=$SCENES; airbag=$AIRBAG_ARGS (from increment $AIRBAG_START); g12=$G12_ARGS (from increment $G12_START); precond=$PRECOND; run_args=$RUN_ARGS"
   echo "strategies=$STRATEGIES; ranks=$RANKS"; echo "smpirun: $(smpirun -version 2>&1 | head -1); compute bursts timed on the $BURST_CLOCK clock (BURST_CLOCK)"
   echo "tree: $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown) (build/ and build-smpi/ built from it; each row names its binary's commit)"
   echo "finished $(date -u '+%F %T') UTC on $(hostname), $(getconf _NPROCESSORS_ONLN) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
