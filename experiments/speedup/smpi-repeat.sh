@@ -12,7 +12,8 @@
 #     noise only adds time, so the minimum is the estimate least inflated by it).
 #   SCENE=g12 STRATEGY=weighted P=128 R=3 PLATFORM=cluster128 OUT=results/smpi-repeat
 #   JOBS=1 (runs at once: 2 on this 2-core machine; each smpirun is one host process)
-#   G12_ARGS / AIRBAG_ARGS / PRECOND / RUN_ARGS (more run options, e.g. --weights F) as smpi.sh;
+#   G12_ARGS / G12_START / AIRBAG_ARGS / AIRBAG_START / PRECOND / RUN_ARGS (more run options,
+#   e.g. --weights F) as smpi.sh (the airbag: increments 151-200, each run resuming the start);
 #   BURST_CLOCK=wall (common.sh's smpirun_b)
 #   RESUME=1 keeps the runs whose JSON is in OUT (the report again from them)
 set -eu
@@ -23,15 +24,19 @@ SMPI_PARASOL=${SMPI_PARASOL:-$root/build-smpi/parasol}
 SCENE=${SCENE:-g12}; STRATEGY=${STRATEGY:-weighted}; P=${P:-128}; R=${R:-3}; JOBS=${JOBS:-1}
 RESUME=${RESUME:-0}
 PLATFORM=${PLATFORM:-cluster128}; pf=$here/platforms/$PLATFORM.xml
-AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 50}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
+AIRBAG_ARGS=${AIRBAG_ARGS:---n 50 --steps 200}; G12_ARGS=${G12_ARGS:---steps 10 --auto 0}
+AIRBAG_START=${AIRBAG_START:-150}; G12_START=${G12_START:-0}
 PRECOND=${PRECOND:-bjacobi}; RUN_ARGS=${RUN_ARGS:-}
 OUT=${OUT:-$here/results/smpi-repeat}
 mkdir -p "$OUT"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export OMP_NUM_THREADS=1
 smpi_hosts "$pf" > "$tmp/hosts"
-case $SCENE in airbag) args=$AIRBAG_ARGS ;; g12) args=$G12_ARGS ;; *) echo "$0: unknown scene $SCENE" >&2; exit 1 ;; esac
+case $SCENE in airbag) args=$AIRBAG_ARGS; start=$AIRBAG_START ;; g12) args=$G12_ARGS; start=$G12_START ;;
+  *) echo "$0: unknown scene $SCENE" >&2; exit 1 ;; esac
 # shellcheck disable=SC2086
 "$PARASOL" gen "$SCENE" $args > "$tmp/deck.inp"
+# shellcheck disable=SC2086
+[ "$start" -gt 0 ] && { start_prepare "$tmp/deck.inp" "$start" "$tmp/start" --precond "$PRECOND" $RUN_ARGS || exit 1; }
 tag=$SCENE-$STRATEGY-$P
 k=1
 while [ "$k" -le "$R" ]; do
@@ -39,10 +44,11 @@ while [ "$k" -le "$R" ]; do
   while [ "$j" -lt "$JOBS" ] && [ "$k" -le "$R" ]; do
     # shellcheck disable=SC2086
     ( [ "$RESUME" = 1 ] && [ -s "$OUT/$tag-r$k.json" ] && exit 0
+      rs=""; [ "$start" -gt 0 ] && rs=$(start_copy "$tmp/start" "$start" "$tmp/o$k")
       t0=$(date +%s.%N)
       smpirun_b -np "$P" -platform "$pf" -hostfile "$tmp/hosts" \
         --log=xbt_cfg.thr:warning --log=smpi_config.thr:warning \
-        "$SMPI_PARASOL" run "$tmp/deck.inp" --out "$tmp/o$k" --balance "$STRATEGY" --precond "$PRECOND" $RUN_ARGS \
+        "$SMPI_PARASOL" run "$tmp/deck.inp" --out "$tmp/o$k" --balance "$STRATEGY" --precond "$PRECOND" $RUN_ARGS $rs \
         --timing-json "$OUT/$tag-r$k.json" > "$OUT/$tag-r$k.txt" 2> "$tmp/err$k" || { tail -3 "$tmp/err$k" >&2; exit 1; }
       echo "$(date +%s.%N) $t0 $(load1)" | awk '{ printf "%.1f %s\n", $1 - $2, $3 }' > "$OUT/$tag-r$k.host" ) &
     j=$((j + 1)); k=$((k + 1))
@@ -54,7 +60,7 @@ for k in $(seq 1 "$R"); do
   jq -r --arg k "$k" '.per_rank[] | [$k, .rank, .matrices_cpu, .measured_share, .predicted_share] | @tsv' "$OUT/$tag-r$k.json"
 done > "$tmp/ranks.tsv"
 { echo "# smpi-repeat.sh: $tag, R=$R runs (JOBS=$JOBS) on $PLATFORM; $(date -u '+%F %T') UTC, $(hostname), commit $(git -C "$root" describe --always --dirty 2>/dev/null)"
-  echo "# deck: gen $SCENE $args; smpirun -np $P ... run --balance $STRATEGY --precond $PRECOND $RUN_ARGS (burst clock: $BURST_CLOCK)"
+  echo "# deck: gen $SCENE $args (from increment $start); smpirun -np $P ... run --balance $STRATEGY --precond $PRECOND $RUN_ARGS (burst clock: $BURST_CLOCK)"
   for k in $(seq 1 "$R"); do echo "# run $k: host $(cat "$OUT/$tag-r$k.host") (s, load)"; done
   awk -F'\t' -v R="$R" '
     { k = $1; r = $2; m[k, r] = $3; q[k, r] = $4 / $5; n[k]++; if (r + 1 > nr) nr = r + 1 }
