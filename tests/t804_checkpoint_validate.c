@@ -3,7 +3,7 @@
  * refused with exit code 1 and its message: 20 flipped payload bytes and one flipped
  * header byte (checksum), and, resealed with a valid checksum so that only the range
  * checks stand between them and the time loop, dt = NaN, dt < 0, t = 1e9, nframe = 0,
- * a 1e8-byte history, total_inc = -5 (fired the kill test hook), inc > total_inc, 0 ranks,
+ * a 1e8-byte history, total_inc = -5 (fired the kill test hook), inc > total_inc, 0 and 2^40 ranks,
  * step 8 of 1, 65 histories, a NaN displacement; a cut file, an empty one, a wrong magic, version 1,
  * /dev/zero; and the fingerprint: a changed E and a changed *NODE PRINT frequency are
  * "a different deck" (issue 24 item 6; all but the first two were accepted before). */
@@ -117,6 +117,7 @@ int main(int argc, char **argv)
   CASE("step 8", META(step), int, 7, "step 8, the deck has steps 1..1");
   CASE("65 histories", META(nhist), int, 65, "nhist = 65");
   CASE("0 ranks", offsetof(ckpt_header, nranks), long long, 0LL, "corrupt checkpoint header: 0 ranks");
+  CASE("2^40 ranks", offsetof(ckpt_header, nranks), long long, 1LL << 40, "corrupt checkpoint header: 1099511627776 ranks");
   CASE("version 1", offsetof(ckpt_header, version), unsigned long long, 1ULL, "checkpoint version 1, this parasol reads 2");
   CASE("a NaN displacement", img_n - 12 * sizeof(double), double, NAN, "has a non-finite displacement");
   refused("an empty file", img, 0, "is not a parasol checkpoint", deck);

@@ -13,7 +13,7 @@
 #   SCENE=g12 STRATEGY=weighted P=128 R=3 PLATFORM=cluster128 OUT=results/smpi-repeat
 #   JOBS=1 (runs at once: 2 on this 2-core machine; each smpirun is one host process)
 #   G12_ARGS / G12_START / AIRBAG_ARGS / AIRBAG_START / PRECOND / RUN_ARGS (more run options,
-#   e.g. --weights F) as smpi.sh (the airbag: increments 151-200, each run resuming the start);
+#   e.g. --weights F) as smpi.sh (the airbag from its 150th increment, each run resuming the start);
 #   BURST_CLOCK=wall (common.sh's smpirun_b)
 #   RESUME=1 keeps the runs whose JSON is in OUT (the report again from them)
 set -eu

@@ -9,8 +9,9 @@
 # the scene's P = 1 runs) and the plots (smpi-plot.sh).
 #   PLATFORM=cluster128 (platforms/NAME.xml, or a path)   RANKS="1 2 4 8 16 32 64 128"
 #   SCENES="airbag g12" (empty: no runs, only the CSV, speed-ups and plots again from OUT/runs)   STRATEGIES="block metis weighted multi calibrated" (any --balance name)
-#   AIRBAG_ARGS="--n 50 --steps 200" AIRBAG_START=150 (the window timed: increments 151-200, whose
-#   Newton and GMRES mix is the whole 500-increment run's; common.sh's start_prepare)
+#   AIRBAG_ARGS="--n 50 --steps 200" AIRBAG_START=150 (the window timed: from the 150th accepted
+#   increment, t = 0.0146 s, to 0.02 s, 54 increments whose GMRES per Newton is the whole
+#   500-increment run's; common.sh's start_prepare; experiments/speedup/README.md)
 #   G12_ARGS="--steps 10 --auto 0" G12_START=0 (the study's 10 steps from the unstressed state)
 #   PRECOND=bjacobi (explicit: the SMPI build has no AMG to fall back to)   RUN_ARGS="" (more run options)
 #   OUT=results/smpi-PLATFORM   WEIGHTS=OUT/weights.txt (parasol calibrate writes it when missing)
