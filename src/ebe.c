@@ -8,6 +8,10 @@
 #include "timing.h"
 #include "lbsr.h"
 #include "recover.h"
+#include "env.h"
+#ifdef PARASOL_SMPI
+#include <smpi/smpi.h>
+#endif
 
 #include <math.h>
 #include <omp.h>
@@ -21,6 +25,11 @@
 
 static double thread_cpu_now(void)
 {
+#ifdef PARASOL_SMPI
+  /* one thread per rank, and SMPI's clock_gettime is a call into the simulator that ends
+   * the burst in progress (smpi_helpers.h): no per-thread figure to take */
+  return 0.0;
+#endif
   struct timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
@@ -64,6 +73,10 @@ int ebe_create(decomp *d, ebe_ctx **out)
   }
   e->nthreads = omp_get_max_threads();
   e->thread_cpu = ps_calloc((size_t)e->nthreads, sizeof(double));
+#ifdef PARASOL_SMPI
+  const char *w = env()->smpi_warm;
+  e->warm = w && strcmp(w, "0") != 0;
+#endif
   *out = e;
   return PS_OK;
 }
@@ -352,6 +365,24 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
 {
   decomp *d = e->d;
   int worst = KERN_OK;
+#ifdef PARASOL_SMPI
+  /* PARASOL_SMPI_WARM=1: the pass once outside SMPI's timed burst (smpi_bench_end/begin, the
+   * timing module muted, whose MPI_Wtime would start a burst), so that the timed pass finds
+   * the rank's code and data in cache, as on a cluster node of its own. In one SimGrid
+   * process the other ranks' bursts evict both between two passes of a rank, and dlopen
+   * privatization gives every rank its own copy of the code (docs/EXPERIMENTS.md §10d).
+   * The pass is a function of u, v and the stored loads alone (states, forces, matrices and
+   * the scattered blocks are overwritten), so the results are the same bits. */
+  if (e->warm && !e->warming) {
+    e->warming = 1;
+    smpi_bench_end();
+    timing_mute(1);
+    (void)ebe_force_for_elems(e, u, v, wK, cvel, want_K, F);
+    timing_mute(0);
+    smpi_bench_begin();
+    e->warming = 0;
+  }
+#endif
   lbsr *sc = want_K ? e->scatter : NULL;
   for (int t = 0; t < e->nthreads; t++) e->thread_cpu[t] = 0;
   if (sc) lbsr_zero(sc);   /* summed in the kernels' phases below */

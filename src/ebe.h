@@ -47,6 +47,7 @@ typedef struct {
   real mass_ca, mass_cd;
   real *load_corner;      /* ebe_load_for_elems: corner slots of the element loads (allocated on first use) */
   real *cell_out;         /* ebe_cells_for_elems: EBE_CELL_REALS per local element (allocated on first use) */
+  int warm, warming;      /* SMPI build, PARASOL_SMPI_WARM=1: each element pass runs once untimed first */
 } ebe_ctx;
 
 enum { EBE_CAPTURE_DIAG = 1, EBE_CAPTURE_BLOCKS = 2 };

@@ -29,6 +29,7 @@ static const struct { const char *name; size_t off; } env_text[] = {
   T("PARASOL_COARSE_CYCLE", coarse_cycle), T("PARASOL_COARSE_REBUILD", coarse_rebuild),
   T("PARASOL_VTK_ZLIB", vtk_zlib), T("PARASOL_VTK_ASCII", vtk_ascii),
   T("PARASOL_EXCHANGE", exchange), T("PARASOL_SUM_DIRECT", sum_direct),
+  T("PARASOL_SMPI_WARM", smpi_warm),
 #undef T
 };
 

@@ -19,6 +19,8 @@ typedef struct {
   const char *vtk_zlib, *vtk_ascii;
   /* the GMRES product's exchange (docs/SOLVER.md "One exchange per product") */
   const char *exchange, *sum_direct;
+  /* the SMPI build's warm element passes (docs/ENVIRONMENT.md) */
+  const char *smpi_warm;
   int trace_newton;            /* PARASOL_TRACE_NEWTON set: one line per Newton iteration */
   /* test hooks (PARASOL_TEST_HOOKS=hook[,hook...]) */
   long long kill_after;        /* kill-after=N: SIGKILL after N increments; -1: off */

@@ -193,7 +193,9 @@ static void now_phase(phase_id p, double *cpu, double *wall, int start)
 void timing_fine_clock(int wall) { fine_wall = wall != 0; }
 int timing_fine_clock_wall(void) { return fine_wall; }
 
-static int off_master(void) { return omp_in_parallel() && omp_get_thread_num() != 0; }
+static int muted;
+void timing_mute(int on) { muted = on; }
+static int off_master(void) { return muted || (omp_in_parallel() && omp_get_thread_num() != 0); }
 
 void timing_reset(void)
 {

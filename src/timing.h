@@ -58,6 +58,9 @@ const char *timing_phase_name(phase_id p);   /* "FE model setup", ... */
 phase_id timing_phase_parent(phase_id p);    /* PH_COUNT for top-level phases */
 
 void timing_reset(void);
+/* on = 1: every start, stop, wait and count is ignored until timing_mute(0)
+ * (the SMPI build's untimed warm pass, ebe.c) */
+void timing_mute(int on);
 void timing_start(phase_id p);
 void timing_stop(phase_id p);                /* must match the innermost started phase */
 void timing_wait_begin(void);                /* entering an MPI wait (not compute) */

@@ -17,6 +17,8 @@
 #   - build-smpi/burstclock.so (smpi.sh's BURST_CLOCK=wall) answers the CPU-time clocks with
 #     the wall clock (a 0.2 s sleep advances CLOCK_THREAD_CPUTIME_ID by ~0.2 s under it, by ~0
 #     without), and an SMPI run under it gives the same histories, byte for byte;
+#   - with PARASOL_SMPI_WARM=1 (every element pass once untimed first) the mixed deck on 2
+#     ranks gives the plain SMPI run's histories byte for byte and its phase calls;
 #   - the reduced sweep of experiments/speedup/smpi.sh (tiny airbag and G12, P = 1, 2, 4, two
 #     strategies) finishes with one CSV row per run, a Table-2 report per run, speed-ups whose
 #     reference is the mean of each scene's two P = 1 runs, and plots with sidecars that
@@ -106,6 +108,19 @@ else
   for h in "$dir"/a-s2/history-*.csv; do
     cmp -s "$h" "$dir/a-bc/$(basename "$h")" || err "burstclock.so: $(basename "$h") differs from the plain SMPI run's"
   done
+fi
+
+# PARASOL_SMPI_WARM=1 (each element pass once untimed first): the same bits and the same
+# phase calls as the plain SMPI run, so the untimed pass leaves no trace in the results or
+# the timing module
+if [ -s "$dir/m-s2.json" ]; then
+  PARASOL_SMPI_WARM=1 srun 2 run "$dir/m.inp" --out "$dir/m-w2" --precond bjacobi --timing-json "$dir/m-w2.json" \
+    > "$dir/m-w2.log" 2>&1 || err "SMPI with PARASOL_SMPI_WARM=1 failed"
+  for h in "$dir"/m-s2/history-*.csv; do
+    cmp -s "$h" "$dir/m-w2/$(basename "$h")" || err "PARASOL_SMPI_WARM=1: $(basename "$h") differs from the plain SMPI run's"
+  done
+  calls "$dir/m-w2.json" . > "$dir/m-w2.calls"
+  cmp -s "$dir/m-s2.calls" "$dir/m-w2.calls" || { err "PARASOL_SMPI_WARM=1: phase calls differ (plain < > warm)"; diff "$dir/m-s2.calls" "$dir/m-w2.calls" | head -6; }
 fi
 
 # the reduced sweep: 2 scenes x 2 strategies x 3 rank counts = 12 runs
