@@ -8,8 +8,8 @@
 #include "timing.h"
 #include "lbsr.h"
 #include "recover.h"
-#include "env.h"
 #ifdef PARASOL_SMPI
+#include "env.h"
 #include <smpi/smpi.h>
 #endif
 
@@ -29,10 +29,11 @@ static double thread_cpu_now(void)
   /* one thread per rank, and SMPI's clock_gettime is a call into the simulator that ends
    * the burst in progress (smpi_helpers.h): no per-thread figure to take */
   return 0.0;
-#endif
+#else
   struct timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
+#endif
 }
 
 int ebe_create(decomp *d, ebe_ctx **out)
@@ -74,8 +75,7 @@ int ebe_create(decomp *d, ebe_ctx **out)
   e->nthreads = omp_get_max_threads();
   e->thread_cpu = ps_calloc((size_t)e->nthreads, sizeof(double));
 #ifdef PARASOL_SMPI
-  const char *w = env()->smpi_warm;
-  e->warm = w && strcmp(w, "0") != 0;
+  e->warm = env_on(env()->smpi_warm);
 #endif
   *out = e;
   return PS_OK;

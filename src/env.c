@@ -86,6 +86,8 @@ int env_read(void)
   return st;
 }
 
+int env_on(const char *v) { return v && v[0] && strcmp(v, "0") != 0; }
+
 const ps_env *env(void)
 {
   if (!env_done) env_read();

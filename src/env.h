@@ -33,5 +33,7 @@ typedef struct {
 int env_read(void);
 /* The switches; read on first use when env_read has not run (library callers, tests). */
 const ps_env *env(void);
+/* An on/off switch's text: on when set, non-empty and not "0" (PARASOL_VTK_ASCII, PARASOL_SMPI_WARM). */
+int env_on(const char *v);
 
 #endif

@@ -354,8 +354,7 @@ int vtk_write_piece(const char *outdir, int frame, const vtk_piece *p)
 {
   CHECK(frame >= 0, PS_EINTERNAL, "vtk: negative frame %d", frame);
   CALL(vtk_check_piece(p));
-  const char *ascii_env = env()->vtk_ascii;
-  int ascii = ascii_env && ascii_env[0] && strcmp(ascii_env, "0") != 0;
+  int ascii = env_on(env()->vtk_ascii);
   int zlib = !ascii && vtk_zlib_on();
 
   char *dir = vtk_path("%s/frames", outdir, 0, 0);
