@@ -210,7 +210,7 @@ enum {
   KW_END_AFTER_ERRORS = 2, /* its end runs after errors in its block too (to release the block's state) */
   KW_IN_BLOCK = 4          /* does not end the current block (*INCLUDE: the file may hold its data lines) */
 };
-#define KW_MAX_PARAMS 12  /* *SOLVER has the most (12) */
+#define KW_MAX_PARAMS 13  /* *SOLVER has the most (13) */
 typedef struct {
   const char *name;
   int where;                         /* W_MODEL, W_STEP, W_ANY */
@@ -265,7 +265,7 @@ static const keyword_def deck_keywords[] = {
   [K_CLOAD]     = {"CLOAD", W_STEP, DATA_SOME, NULL, 0, begin_load, data_cload, NULL, {"AMPLITUDE"}},
   [K_SOLVER]    = {"SOLVER", W_ANY, DATA_NONE, NULL, 0, begin_solver, NULL, NULL,
                    {"NEWTON TOL", "MAX ITER", "GMRES TOL", "RESTART", "MAX GMRES", "PRECONDITIONER", "FORCING",
-                    "PREDICTOR", "PRODUCT", "GLOBALIZATION", "TANGENT", "MASS"}},
+                    "PREDICTOR", "PRODUCT", "GLOBALIZATION", "TANGENT", "MASS", "KRYLOV"}},
   [K_OUTPUT]    = {"OUTPUT", W_ANY, DATA_NONE, NULL, 0, begin_output, NULL, NULL, {"FREQUENCY", "TIME INTERVAL"}},
   [K_NODEPRINT] = {"NODE PRINT", W_ANY, DATA_ONE, "U, RF or both", 0, begin_nodeprint, data_nodeprint, NULL,
                    {"NSET", "FREQUENCY", "TIME INTERVAL"}},
@@ -1554,7 +1554,7 @@ static int begin_step(deck *d)
   m->steps[m->nstep].line = d->line;
   m->steps[m->nstep].solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT,
                                             PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT, TANGENT_DEFAULT,
-                                            MASS_DEFAULT};
+                                            MASS_DEFAULT, KRYLOV_DEFAULT};
   m->nstep++;
   d->in_step = 1; d->step_line = d->line;
   d->file_freq &= 1;

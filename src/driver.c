@@ -35,7 +35,9 @@ solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o)
   if (o->product != PRODUCT_DEFAULT) so.product = o->product;
   if (o->tangent != TANGENT_DEFAULT) so.tangent = o->tangent;
   if (o->mass != MASS_DEFAULT) so.mass = o->mass;
+  if (o->krylov != KRYLOV_DEFAULT) so.krylov = o->krylov;
   so.product = product_resolve(so.product, so.precond);
+  so.krylov = krylov_resolve(so.krylov, so.precond);
   return so;
 }
 

@@ -64,6 +64,8 @@ static const char *usage_run =
   "  --product NAME        ebe|assembled GMRES operator (default: the deck's, else by --precond)\n"
   "  --tangent NAME        fresh|kept|auto Newton matrices (default: the deck's, else auto)\n"
   "  --mass NAME           lumped|consistent (default: the deck's, else lumped)\n"
+  "  --krylov NAME         cg|gmres linear solver (default: the deck's, else cg with\n"
+  "                        jacobi and bjacobi, gmres with amg and twolevel)\n"
   "  --checkpoint-every N  write a checkpoint every N increments\n"
   "  --restart FILE        resume from a checkpoint (same deck and --out; any rank count)\n"
   "  --timing-json FILE    the timing record as JSON (its directory made like --out's)\n"

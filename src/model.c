@@ -14,7 +14,7 @@ void model_init(model *m)
 {
   memset(m, 0, sizeof *m);
   m->solver = (solver_opts){-1, -1, -1, -1, -1, PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT,
-                            GLOB_DEFAULT, TANGENT_DEFAULT, MASS_DEFAULT};
+                            GLOB_DEFAULT, TANGENT_DEFAULT, MASS_DEFAULT, KRYLOV_DEFAULT};
 }
 
 static void set_free(set *s, int n)
@@ -130,6 +130,7 @@ static const char *const product_names[] = {"default", "ebe", "assembled"};
 static const char *const glob_names[] = {"default", "lm", "backtrack"};
 static const char *const tangent_names[] = {"default", "fresh", "kept", "auto"};
 static const char *const mass_names[] = {"default", "lumped", "consistent"};
+static const char *const krylov_names[] = {"default", "gmres", "cg"};
 #define NNAMES(t) ((int)(sizeof t / sizeof t[0]))
 _Static_assert(NNAMES(precond_names) == PRECOND_TWOLEVEL + 1, "a name for every PRECOND_*");
 _Static_assert(NNAMES(forcing_names) == FORCING_EW + 1, "a name for every FORCING_*");
@@ -138,10 +139,12 @@ _Static_assert(NNAMES(product_names) == PRODUCT_ASSEMBLED + 1, "a name for every
 _Static_assert(NNAMES(glob_names) == GLOB_BACKTRACK + 1, "a name for every GLOB_*");
 _Static_assert(NNAMES(tangent_names) == TANGENT_AUTO + 1, "a name for every TANGENT_*");
 _Static_assert(NNAMES(mass_names) == MASS_CONSISTENT + 1, "a name for every MASS_*");
+_Static_assert(NNAMES(krylov_names) == KRYLOV_CG + 1, "a name for every KRYLOV_*");
 /* the run header's words for the values it shows in full */
 static const char *const forcing_shown[] = {"default", "fixed GMRES TOL", "Eisenstat-Walker"};
 static const char *const product_shown[] = {"default", "element by element", "assembled (local blocks)"};
 static const char *const tangent_shown[] = {"default", "fresh every iteration", "kept near convergence", "kept while the states hold"};
+static const char *const krylov_shown[] = {"default", "GMRES", "CG"};
 
 #define CHOICE(param, option, names, deck_list, option_list, field, label, shown, json) \
   {param, option, names, NNAMES(names), deck_list, option_list, offsetof(solver_opts, field), label, shown, json}
@@ -158,6 +161,8 @@ const solver_choice solver_choices[SOLVER_NCHOICE] = {
                             "matrices", tangent_shown, "tangent"),
   /* mass: the header says it on a line of its own, and only when it is consistent */
   [SOLVER_MASS] = CHOICE("MASS", "--mass", mass_names, "LUMPED or CONSISTENT", "lumped or consistent", mass, NULL, NULL, "mass"),
+  [SOLVER_KRYLOV] = CHOICE("KRYLOV", "--krylov", krylov_names, "CG or GMRES", "cg or gmres", krylov, "krylov",
+                           krylov_shown, "krylov"),
 };
 #undef CHOICE
 
@@ -188,6 +193,16 @@ int product_resolve(int product, int precond)
   return precond == PRECOND_JACOBI ? PRODUCT_EBE : PRODUCT_ASSEMBLED;
 }
 
+/* Not given: CG with the symmetric preconditioners (jacobi, bjacobi), GMRES with the others
+ * (amg's smoothers and twolevel's multiplicative cycle need not be symmetric). CG against
+ * GMRES with bjacobi: the study's airbag 1.5x, G12's 10 steps 1.6x, the first second of the
+ * G12 opening 1.6x faster on 2 ranks (docs/SOLVER.md). */
+int krylov_resolve(int krylov, int precond)
+{
+  if (krylov != KRYLOV_DEFAULT) return krylov;
+  return precond == PRECOND_JACOBI || precond == PRECOND_BJACOBI ? KRYLOV_CG : KRYLOV_GMRES;
+}
+
 solver_opts model_solver_opts(const model *m, int s)
 {
   /* bjacobi: the fastest preconditioner measured on every scene (docs/EXPERIMENTS.md §7:
@@ -210,7 +225,7 @@ solver_opts model_solver_opts(const model *m, int s)
    * same speed on the airbag (549 kept solves against KEPT's 553). FRESH is one option away
    * (docs/THEORY.md). */
   const solver_opts def = {0, 0, 0, 0, 0, PRECOND_BJACOBI, FORCING_EW, PREDICT_NEWMARK,
-                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_AUTO, MASS_LUMPED};
+                           PRODUCT_DEFAULT, GLOB_LM, TANGENT_AUTO, MASS_LUMPED, KRYLOV_DEFAULT};
   const solver_opts *ms = &m->solver, *ss = (s >= 0 && s < m->nstep) ? &m->steps[s].solver : ms;
   solver_opts o = def;
   /* the numeric values (solver_values): the step's, else the model's, else the default; a
@@ -231,7 +246,7 @@ solver_opts model_solver_opts(const model *m, int s)
    * neither gives it (product_resolve decides, after --precond) */
 #define PICK_ENUM(f) o.f = ss->f ? ss->f : (ms->f ? ms->f : def.f)
   PICK_ENUM(precond); PICK_ENUM(forcing); PICK_ENUM(predictor); PICK_ENUM(product); PICK_ENUM(globalization);
-  PICK_ENUM(tangent); PICK_ENUM(mass);
+  PICK_ENUM(tangent); PICK_ENUM(mass); PICK_ENUM(krylov);
 #undef PICK_ENUM
   /* bjacobi stays the default with automatic increments too, though amg wins where they grow
    * large: the coarse G12 canopy's 6 s took 17.9 s with amg and 107.8 s with bjacobi, but the

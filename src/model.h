@@ -100,6 +100,14 @@ enum { TANGENT_DEFAULT = 0, TANGENT_FRESH, TANGENT_KEPT, TANGENT_AUTO };
  * element by element; payload masses are points either way). */
 enum { MASS_DEFAULT = 0, MASS_LUMPED, MASS_CONSISTENT };
 
+/* The Krylov method of Newton's linear solves: GMRES(RESTART) (the study's), or
+ * preconditioned conjugate gradients (cg.h), the default with the symmetric preconditioners
+ * (jacobi, bjacobi): K_eff of these scenes is symmetric but for the follower-pressure and drag
+ * load stiffness, and a solve whose CG breaks down is solved again by GMRES (docs/SOLVER.md).
+ * krylov_resolve decides the default from the preconditioner. */
+enum { KRYLOV_DEFAULT = 0, KRYLOV_GMRES, KRYLOV_CG };
+int krylov_resolve(int krylov, int precond);
+
 /* *SOLVER values; a field < 0 (or PRECOND_DEFAULT, FORCING_DEFAULT, PREDICT_DEFAULT, PRODUCT_DEFAULT, GLOB_DEFAULT,
  * TANGENT_DEFAULT) means
  * "not given here". */
@@ -116,6 +124,7 @@ typedef struct {
   int globalization;
   int tangent;
   int mass;
+  int krylov;
 } solver_opts;
 
 /* The *SOLVER choices, one row each: the deck parameter, the `parasol run` option (NULL: deck
@@ -137,7 +146,7 @@ typedef struct {
   const char *json;           /* "precond": the key of the timing JSON (NULL: not there) */
 } solver_choice;
 enum { SOLVER_PRECOND, SOLVER_FORCING, SOLVER_PREDICTOR, SOLVER_PRODUCT, SOLVER_GLOBALIZATION,
-       SOLVER_TANGENT, SOLVER_MASS, SOLVER_NCHOICE };
+       SOLVER_TANGENT, SOLVER_MASS, SOLVER_KRYLOV, SOLVER_NCHOICE };
 extern const solver_choice solver_choices[SOLVER_NCHOICE];
 /* The value of a name, any case; 0 if it is none of c's. */
 int solver_choice_value(const solver_choice *c, const char *name);

@@ -5,6 +5,7 @@
  * gives way to AMG. */
 #include "run_ctx.h"
 #include "gmres.h"
+#include "cg.h"
 #include "timing.h"
 
 #include <math.h>
@@ -52,6 +53,7 @@ static int precond_fallback(run_ctx *rc, real t)
   }
   /* the step's options as if amg had been asked for (its GMRES cap unless the deck sets one) */
   const int cap = rc->so.max_gmres;
+  const char *method = rc->so.krylov == KRYLOV_CG ? "CG" : "GMRES";
   solver_opts_run amg_o = *rc->o;
   amg_o.precond = PRECOND_AMG;
   rc->so = solver_step_opts(rc->m, rc->step_of_so, &amg_o);
@@ -61,9 +63,9 @@ static int precond_fallback(run_ctx *rc, real t)
   rc->kept_ok = 0;
   element_pass_config(rc);
   if (rc->rank == 0 && !rc->o->quiet)
-    fprintf(stderr, "parasol: note: at t=%.6g block Jacobi left GMRES at its cap of %d iterations: "
+    fprintf(stderr, "parasol: note: at t=%.6g block Jacobi left %s at its cap of %d iterations: "
                     "AMG for the rest of the step (PRECONDITIONER=BJACOBI keeps block Jacobi)\n",
-            t, cap);
+            t, method, cap);
   return PS_OK;
 }
 
@@ -338,6 +340,31 @@ static real newton_forcing(run_ctx *rc, newton_state *ns, int k, real rn)
   return eta;
 }
 
+/* The step's Krylov method on A x = b: GMRES, or CG (KRYLOV=CG); a CG breakdown (p^T A p
+ * <= 0: K_eff not positive definite along p, or too far from symmetric for CG's recurrence)
+ * is solved again from zero by GMRES, its CG iterations counted too. x = 0 on entry (go's
+ * x0_zero). */
+static void krylov_solve(run_ctx *rc, const gmres_op *op, const real *b, real *x, const gmres_opts *go,
+                         gmres_result *gr)
+{
+  real *w = gmres_workspace(rc, op->n, go->restart);   /* >= cg_work_size(n): 4 of its m + 3 vectors */
+  if (rc->so.krylov != KRYLOV_CG) {
+    gmres_solve(op, b, x, go, w, gr);
+    return;
+  }
+  cg_solve(op, b, x, go, w, gr);
+  if (gr->reason != GMRES_DIVERGED_BREAKDOWN) return;
+  if (rc->trace_newton && rc->rank == 0)
+    fprintf(stderr, "    cg: breakdown after %d iterations (|r|/|b| %.3e): GMRES for this solve\n", gr->iterations,
+            gr->rnorm / fmax(gr->rnorm0, 1e-300));
+  const int its = gr->iterations;
+  timing_count(CNT_CG_BREAKDOWNS, 1);
+  rc->gmres_its_inc += its;
+  timing_count(CNT_GMRES, its);
+  memset(x, 0, (size_t)op->n * sizeof(real));
+  gmres_solve(op, b, x, go, w, gr);
+}
+
 /* The correction du of iterate k: K_eff du = -G by GMRES to the forcing term, the AMG
  * hierarchy rebuilt once for a lagged one that left GMRES at its cap, block Jacobi given up
  * for AMG where it did (NEWTON_AGAIN: the same iterate evaluated again). NEWTON_NEXT with du
@@ -364,10 +391,10 @@ static int newton_correction(run_ctx *rc, newton_state *ns, int k, real rn, int 
     op_sum_localize(rc, rc->gwork);
     memset(rc->sum_x, 0, (size_t)rc->nl * sizeof(real));
     op = (gmres_op){rc->nl, op_apply_sum, op_precond_sum, op_dots, rc};
-    gmres_solve(&op, rc->sum_b, rc->sum_x, &go, gmres_workspace(rc, rc->nl, go.restart), &gr);
+    krylov_solve(rc, &op, rc->sum_b, rc->sum_x, &go, &gr);
     memcpy(rc->du, rc->sum_x, (size_t)n * sizeof(real));
   } else {
-    gmres_solve(&op, rc->gwork, rc->du, &go, gmres_workspace(rc, n, go.restart), &gr);
+    krylov_solve(rc, &op, rc->gwork, rc->du, &go, &gr);
   }
   if (use_amg && !fresh && gr.reason == GMRES_DIVERGED_ITS) {
     /* a lagged hierarchy that left GMRES at its cap gives a poor Newton step: rebuild it
@@ -378,7 +405,7 @@ static int newton_correction(run_ctx *rc, newton_state *ns, int k, real rn, int 
     timing_count(CNT_GMRES, gr.iterations);
     if (amg_setup(rc->amg) != PS_OK) { timing_stop(PH_GMRES); return INC_LINEAR; }
     memset(rc->du, 0, (size_t)n * sizeof(real));
-    gmres_solve(&op, rc->gwork, rc->du, &go, rc->gmres_work, &gr);
+    krylov_solve(rc, &op, rc->gwork, rc->du, &go, &gr);
   }
   if (!use_amg && rc->precond_auto && gr.reason == GMRES_DIVERGED_ITS) {
     /* the default block Jacobi stalled (a prestressed flat disc of 3072 M3D4, the settled
@@ -393,7 +420,8 @@ static int newton_correction(run_ctx *rc, newton_state *ns, int k, real rn, int 
   }
   timing_stop(PH_GMRES);
   if (rc->trace_newton && rc->rank == 0)
-    fprintf(stderr, "    gmres: eta %.3e  %d iterations  %s  |r|/|b| %.3e%s\n", eta, gr.iterations,
+    fprintf(stderr, "    %s: eta %.3e  %d iterations  %s  |r|/|b| %.3e%s\n",
+            rc->so.krylov == KRYLOV_CG ? "cg" : "gmres", eta, gr.iterations,
             gmres_reason_name(gr.reason), gr.rnorm / fmax(gr.rnorm0, 1e-300), kept ? "  (kept matrices)" : "");
   rc->last_its = gr.reason == GMRES_CONVERGED ? gr.iterations : go.max_it;
   if (rc->cs && rc->cs_ref_its < 0) rc->cs_ref_its = rc->last_its;

@@ -409,7 +409,8 @@ int run_command(int argc, char **argv)
   double share = -1;
   CALL(setup_model(comm, rank, nranks, &a, &m, &d, &share));
   solver_opts_run so = {a.out, a.quiet, a.progress ? 2 : (!a.quiet && isatty(STDERR_FILENO)), a.cli.precond,
-                        a.checkpoint_every, a.restart, 10, a.cli.forcing, a.cli.product, a.cli.tangent, a.cli.mass};
+                        a.checkpoint_every, a.restart, 10, a.cli.forcing, a.cli.product, a.cli.tangent, a.cli.mass,
+                        a.cli.krylov};
   /* the first step's preconditioner, forcing and product, for the header and the timing report */
   const solver_opts so0 = solver_step_opts(&m, 0, &so);
   timing_start(PH_IO);

@@ -20,6 +20,7 @@ typedef struct {
   int product;              /* --product: PRODUCT_* or PRODUCT_DEFAULT (deck, then product_resolve) */
   int tangent;              /* --tangent: TANGENT_* or TANGENT_DEFAULT (deck decides) */
   int mass;                 /* --mass: MASS_* or MASS_DEFAULT (deck decides) */
+  int krylov;               /* --krylov: KRYLOV_* or KRYLOV_DEFAULT (deck, then krylov_resolve) */
 } solver_opts_run;
 
 typedef struct {
@@ -31,7 +32,8 @@ typedef struct {
 } solver_summary;
 
 /* The solver options step s runs with: the deck's (model_solver_opts) under the command
- * line's --precond, --forcing, --product, --tangent and --mass, the product resolved (product_resolve) and,
+ * line's --precond, --forcing, --product, --tangent, --mass and --krylov, the product and the Krylov
+ * method resolved (product_resolve, krylov_resolve) and,
  * when --precond changed the preconditioner and no deck gives MAX GMRES, that
  * preconditioner's default cap. */
 solver_opts solver_step_opts(const model *m, int s, const solver_opts_run *o);

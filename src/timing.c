@@ -387,14 +387,14 @@ enum { G_MAT, G_GMRES, G_TOTAL, G_WAIT, G_THR_IMB, G_PRED, G_RSS, G_N };
 static const char *const count_json[CNT_COUNT] = {
   "steps", "newton_iterations", "gmres_iterations", "messages", "bytes", "cutbacks",
   "amg_setups", "elem_evals", "gmres_max_per_newton", "coarse_setups", "damped_solves", "kept_solves",
-  "matrix_passes", "rejected_increments"
+  "matrix_passes", "rejected_increments", "cg_breakdowns"
 };
 static const char *const count_text[CNT_COUNT] = {
   "steps", "Newton iterations", "GMRES iterations", "messages", "bytes", "cut-backs",
   "AMG set-ups", "element evaluations", "most GMRES iterations in one Newton iteration",
   "coarse space set-ups", "damped Newton solves",
   "Newton solves with kept matrices", "element passes with matrices",
-  "increments rejected for accuracy"
+  "increments rejected for accuracy", "CG solves broken down (solved again by GMRES)"
 };
 static int count_summed(int c) { return c == CNT_MESSAGES || c == CNT_BYTES || c == CNT_ELEM_EVALS; }
 

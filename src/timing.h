@@ -51,6 +51,7 @@ typedef enum {
   CNT_KEPT,            /* Newton solves with the element matrices of an earlier iterate (TANGENT=KEPT, AUTO) */
   CNT_MATRIX_PASSES,   /* element passes that computed the element matrices (the others: forces only) */
   CNT_REJECTED,        /* automatic increments redone because the local error estimate exceeded ERROR TOL */
+  CNT_CG_BREAKDOWNS,   /* CG solves that broke down (p^T A p <= 0) and were solved again by GMRES */
   CNT_COUNT
 } count_id;
 

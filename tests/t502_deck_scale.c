@@ -1,5 +1,6 @@
-/* t502_deck_scale: a 10^5-element deck (with a *DLOAD line per element) reads in well under a
- * second (no O(n^2) lookups),
+/* t502_deck_scale: a 10^5-element deck (with a *DLOAD line per element) reads in at most 30
+ * times the CPU time of a 10^4-element one built the same way (linear reading gives ~10, an
+ * O(n^2) lookup ~100; a ratio, so the machine's speed cancels),
  * and the reader's smaller promises hold on decks built in memory: CRLF and a UTF-8 BOM,
  * lower case, trailing commas, a repeated boundary condition (the last value wins),
  * GENERATE over a huge id range, sets that grow over several blocks, the buffer's name in
@@ -38,9 +39,9 @@ static double now(void)
   return t.tv_sec + 1e-9 * t.tv_nsec;
 }
 
-static void big_deck(void)
+/* reads an nx x ny M3D4 deck, checks what it holds; its CPU time, or -1 on a failure */
+static double big_deck(int nx, int ny)
 {
-  const int nx = 400, ny = 250; /* 100000 M3D4 elements */
   sbuf b = {0};
   put(&b, "*HEADING\nscale test\n*NODE, NSET=ALL\n");
   /* node ids scattered (x 7 + 1000) so that the id map is really exercised */
@@ -65,23 +66,18 @@ static void big_deck(void)
   double t0 = now();
   int rc = deck_read_buffer("big.inp", b.p, b.n, &m);
   double dt = now() - t0;
-  if (rc) { fprintf(stderr, "t502: %s\n", ps_errmsg()); fails++; free(b.p); return; }
+  if (rc) { fprintf(stderr, "t502: %s\n", ps_errmsg()); fails++; free(b.p); return -1; }
   EXPECT(m.nnode == (gidx)(nx + 1) * (ny + 1));
   EXPECT(m.nelem == (gidx)nx * ny);
   EXPECT(m.nsets[1].n == nx + 1);
   EXPECT(m.nbc == 3 * (nx + 1));
-  EXPECT(model_elem_index(&m, 12345) == 12344);
+  EXPECT(model_elem_index(&m, 1234) == 1233);
   EXPECT(model_node_index(&m, 7 * 5000 + 1000) == 5000);
   EXPECT(m.steps[0].ndload == 1 + nx * ny && m.nelset == 1 + nx * ny);
   EXPECT(m.elsets[m.steps[0].dloads[77].elset].idx[0] == 76);
-#if defined(__SANITIZE_ADDRESS__)
-  const double limit = 5.0;
-#else
-  const double limit = 1.0;
-#endif
-  if (dt > limit) { fprintf(stderr, "t502: the 10^5-element deck took %.3f s of CPU time (limit %.1f s)\n", dt, limit); fails++; }
   model_destroy(&m);
   free(b.p);
+  return dt;
 }
 
 static const char small[] =
@@ -146,7 +142,16 @@ static void small_deck(void)
 
 int main(void)
 {
-  big_deck();
+  /* the smaller deck first and twice (the allocator and caches warm), the ratio on its faster read */
+  double small = big_deck(40, 250);
+  const double s2 = big_deck(40, 250);
+  if (s2 >= 0 && s2 < small) small = s2;
+  const double big = big_deck(400, 250);   /* 100000 M3D4 */
+  if (small > 0 && big > 30 * small) {
+    fprintf(stderr, "t502: the 10^5-element deck took %.3f s of CPU time, %.1f times the 10^4-element one's %.3f s (at most 30)\n",
+            big, big / small, small);
+    fails++;
+  }
   small_deck();
   return fails ? 1 : 0;
 }
