@@ -498,8 +498,9 @@ static void print_table_totals(FILE *out, const reduced *R, double tot_cpu, doub
   const int P = R->size;
   double rows_cpu = 0, rows_wall = 0;
   for (int p = 0; p < PH_TOTAL; p++) { rows_cpu += R->vsum[V_CPU + p] / P; rows_wall += R->vsum[V_WALL + p] / P; }
-  fprintf(out, "GMRES time outside its sub-phases is Gram-Schmidt, vector updates and the small\n"
-               "least-squares problem (gmres.c stays free of timing calls).\n");
+  fprintf(out, "GMRES solver time outside its sub-phases is the Krylov method's vector updates and\n"
+               "dots (CG or GMRES), with GMRES also Gram-Schmidt and the small least-squares problem\n"
+               "(cg.c and gmres.c stay free of timing calls).\n");
   fprintf(out, "Table 2 rows sum to %.1f%% of Total CPU and %.1f%% of Total wall (avg over ranks).\n",
           tot_cpu > 0 ? 100 * rows_cpu / tot_cpu : 0.0, tot_wall > 0 ? 100 * rows_wall / tot_wall : 0.0);
   fprintf(out, "CPU inside MPI waits (carved out above): min %.4f avg %.4f max %.4f s\n",
