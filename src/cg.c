@@ -39,8 +39,6 @@ int cg_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *opt, 
   const lidx n = op->n;
   real *r = work, *z = r + n, *p = z + n, *q = p + n;
 
-  res->reason = GMRES_DIVERGED_ITS;
-  res->iterations = 0;
   if (opt->x0_zero) vec_copy(n, b, r);
   else {
     op->apply(op->ctx, x, q);
@@ -50,18 +48,8 @@ int cg_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *opt, 
   real o[3];
   dots(op, 3, r, z, r, r, b, b, o);
   real rho = o[0], rr = o[1];
+  if (krylov_start(n, sqrt(o[2]), sqrt(rr), isfinite(rho), x, res)) return PS_OK;
   const real bnorm = sqrt(o[2]);
-  res->rnorm0 = res->rnorm = sqrt(rr);
-  if (!isfinite(rho) || !isfinite(rr) || !isfinite(bnorm)) {
-    res->reason = GMRES_DIVERGED_NANORINF;
-    return PS_OK;
-  }
-  if (bnorm == 0) {            /* the solution of A x = 0 is x = 0, whatever the guess */
-    vec_set(n, 0.0, x);
-    res->reason = GMRES_CONVERGED;
-    res->rnorm = 0;
-    return PS_OK;
-  }
   const real tol = fmax(opt->rtol * bnorm, opt->atol);
   vec_copy(n, z, p);
   int it = 0;

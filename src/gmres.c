@@ -89,6 +89,24 @@ const char *gmres_reason_name(int reason)
   }
 }
 
+int krylov_start(lidx n, real bnorm, real rnorm0, int finite, real *x, gmres_result *res)
+{
+  res->reason = GMRES_DIVERGED_ITS;
+  res->iterations = 0;
+  res->rnorm0 = res->rnorm = rnorm0;
+  if (!finite || !isfinite(bnorm) || !isfinite(rnorm0)) {
+    res->reason = GMRES_DIVERGED_NANORINF;
+    return 1;
+  }
+  if (bnorm == 0) {            /* the solution of A x = 0 is x = 0, whatever the guess */
+    vec_set(n, 0.0, x);
+    res->reason = GMRES_CONVERGED;
+    res->rnorm = 0;
+    return 1;
+  }
+  return 0;
+}
+
 static void dots2(const gmres_op *op, const real *x0, const real *y0, const real *x1,
                   const real *y1, real out[2])
 {
@@ -145,18 +163,7 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
   dots2(op, b, b, VEC(0), VEC(0), nr);
   const real bnorm = sqrt(nr[0]);
   real beta = sqrt(nr[1]);
-  res->rnorm0 = res->rnorm = beta;
-
-  if (!isfinite(bnorm) || !isfinite(beta)) {
-    res->reason = GMRES_DIVERGED_NANORINF;
-    return PS_OK;
-  }
-  if (bnorm == 0) {            /* the solution of A x = 0 is x = 0, whatever the guess */
-    vec_set(n, 0.0, x);
-    res->reason = GMRES_CONVERGED;
-    res->rnorm = 0;
-    return PS_OK;
-  }
+  if (krylov_start(n, bnorm, beta, 1, x, res)) return PS_OK;
   const real tol = fmax(opt->rtol * bnorm, opt->atol);
   /* vp[i] = v_i (i <= m), then m + 1 copies of the current w: the dots' argument lists */
   const real **vp = ps_malloc((2 * (size_t)m + 2) * sizeof *vp), **wp = vp + m + 1;

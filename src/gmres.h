@@ -47,5 +47,9 @@ size_t gmres_work_size(lidx n, int restart);
 int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *opt,
                 real *work, gmres_result *res);
 const char *gmres_reason_name(int reason);
+/* The start every Krylov solve shares (GMRES here, CG in cg.c): res from ||b|| and the first
+ * residual's norm; returns 1 when these decide the solve (not finite: NANORINF; b = 0: x = 0,
+ * converged), 0 when it is to iterate (res->reason DIVERGED_ITS until it converges). */
+int krylov_start(lidx n, real bnorm, real rnorm0, int finite, real *x, gmres_result *res);
 
 #endif
