@@ -44,7 +44,8 @@ static int parse_count(const char *s, const char *end, long long *v)
   return 1;
 }
 
-/* PARASOL_TEST_HOOKS: comma-separated kill-after=N and inject-inverted=R:I (empty: none). */
+/* PARASOL_TEST_HOOKS: comma-separated kill-after=N, inject-inverted=R:I and cg-breakdown
+ * (empty: none). */
 static int read_hooks(ps_env *v, const char *s)
 {
   if (!s || !*s) return 0;
@@ -54,6 +55,8 @@ static int read_hooks(ps_env *v, const char *s)
     long long a, b;
     if (eq && klen == 10 && !strncmp(s, "kill-after", klen) && parse_count(eq + 1, end, &a)) {
       v->kill_after = a;
+    } else if (!eq && klen == 12 && !strncmp(s, "cg-breakdown", klen)) {
+      v->cg_breakdown = 1;
     } else if (eq && klen == 15 && !strncmp(s, "inject-inverted", klen)) {
       const char *colon = memchr(eq + 1, ':', (size_t)(end - eq - 1));
       if (!colon || !parse_count(eq + 1, colon, &a) || a > 1 << 30 || !parse_count(colon + 1, end, &b))
@@ -62,7 +65,7 @@ static int read_hooks(ps_env *v, const char *s)
       v->inject_rank = (int)a;
       v->inject_inc = b;
     } else {
-      return ps_error(PS_EINPUT, "PARASOL_TEST_HOOKS: '%.*s' is not kill-after=N or inject-inverted=RANK:INCREMENT",
+      return ps_error(PS_EINPUT, "PARASOL_TEST_HOOKS: '%.*s' is not kill-after=N, inject-inverted=RANK:INCREMENT or cg-breakdown",
                       (int)(end - s), s);
     }
     if (!*end) return 0;

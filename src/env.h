@@ -26,6 +26,7 @@ typedef struct {
   long long kill_after;        /* kill-after=N: SIGKILL after N increments; -1: off */
   int inject_rank;             /* inject-inverted=R:I: rank R reports an inverted element */
   long long inject_inc;        /*   at global increment I; inject_rank -1: off */
+  int cg_breakdown;            /* cg-breakdown: every CG solve is taken as broken down (GMRES redoes it) */
 } ps_env;
 
 /* (Re)read the environment into the struct env() returns. Returns 0, or PS_EINPUT with a

@@ -6,6 +6,7 @@
 #include "run_ctx.h"
 #include "gmres.h"
 #include "cg.h"
+#include "env.h"
 #include "timing.h"
 
 #include <math.h>
@@ -353,6 +354,7 @@ static void krylov_solve(run_ctx *rc, const gmres_op *op, const real *b, real *x
     return;
   }
   cg_solve(op, b, x, go, w, gr);
+  if (env()->cg_breakdown && gr->reason != GMRES_DIVERGED_NANORINF) gr->reason = GMRES_DIVERGED_BREAKDOWN;   /* test hook */
   if (gr->reason != GMRES_DIVERGED_BREAKDOWN) return;
   if (rc->trace_newton && rc->rank == 0)
     fprintf(stderr, "    cg: breakdown after %d iterations (|r|/|b| %.3e): GMRES for this solve\n", gr->iterations,
@@ -365,7 +367,7 @@ static void krylov_solve(run_ctx *rc, const gmres_op *op, const real *b, real *x
   gmres_solve(op, b, x, go, w, gr);
 }
 
-/* The correction du of iterate k: K_eff du = -G by GMRES to the forcing term, the AMG
+/* The correction du of iterate k: K_eff du = -G by the Krylov method to the forcing term, the AMG
  * hierarchy rebuilt once for a lagged one that left GMRES at its cap, block Jacobi given up
  * for AMG where it did (NEWTON_AGAIN: the same iterate evaluated again). NEWTON_NEXT with du
  * solved, or the failure. */
