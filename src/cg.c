@@ -48,8 +48,8 @@ int cg_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *opt, 
   real o[3];
   dots(op, 3, r, z, r, r, b, b, o);
   real rho = o[0], rr = o[1];
-  if (krylov_start(n, sqrt(o[2]), sqrt(rr), isfinite(rho), x, res)) return PS_OK;
   const real bnorm = sqrt(o[2]);
+  if (krylov_start(n, bnorm, sqrt(rr), isfinite(rho), x, res)) return PS_OK;
   const real tol = fmax(opt->rtol * bnorm, opt->atol);
   vec_copy(n, z, p);
   int it = 0;

@@ -154,9 +154,6 @@ int gmres_solve(const gmres_op *op, const real *b, real *x, const gmres_opts *op
   real *z = y + m;                         /* m + 1 projection coefficients */
 #define VEC(i) (V + (size_t)(i) * nn)
 
-  res->reason = GMRES_DIVERGED_ITS;
-  res->iterations = 0;
-
   real nr[2];
   if (opt->x0_zero) vec_copy(n, b, VEC(0));
   else residual(op, b, x, t1, VEC(0));

@@ -4,8 +4,9 @@
 #    converges (at most ~160 iterations a solve): no fallback, the centre deflection within
 #    0.5 % of Hencky's w0 = 0.65344 a (p a / (E t))^(1/3);
 #  - with --krylov gmres, GMRES(30) on block Jacobi stalls at the 2000-iteration cap in the
-#    second increment (it ended in exit 2 after 10 cut-backs and ~70 s before the fallback
-#    existed): the run notes the fallback once and ends within 0.5 % of w0;
+#    second increment (kept there, as PRECONDITIONER=BJACOBI keeps it, the run ends in exit 2
+#    after 10 cut-backs, ~70 s measured): the run notes the fallback once and ends within
+#    0.5 % of w0;
 #  - CG at a deck's cap (MAX GMRES=60) falls back the same way (the note names CG), and the
 #    run ends within 0.5 % of w0 on AMG and GMRES;
 #  - PRECONDITIONER=BJACOBI in the deck, --krylov gmres: no fallback note, GMRES stays on
