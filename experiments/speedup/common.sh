@@ -45,6 +45,12 @@ smpi_hosts() {
   sed -n 's/.*prefix="\([^"]*\)".*radical="0-\([0-9]*\)".*suffix="\([^"]*\)".*/\1 \2 \3/p' "$1" | head -1 |
     { read -r pre last suf; i=0; while [ "$i" -le "$last" ]; do echo "$pre$i$suf"; i=$((i + 1)); done; }
 }
+# scene_args SCENE: the scene's gen options and window start into args and start (AIRBAG_*,
+# G12_*); an unknown scene is a message and a non-zero status.
+scene_args() {
+  case $1 in airbag) args=$AIRBAG_ARGS; start=$AIRBAG_START ;; g12) args=$G12_ARGS; start=$G12_START ;;
+    *) echo "$0: unknown scene $1" >&2; return 1 ;; esac
+}
 # A scene's measured window can start inside the run (AIRBAG_START, G12_START: increments
 # run before it). start_prepare DECK N DIR [RUN OPTIONS...] runs build/parasol on 1 rank
 # (Open MPI build, 1 thread) to a checkpoint at increment N and keeps that run's OUT in DIR

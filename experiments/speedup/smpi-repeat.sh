@@ -31,8 +31,7 @@ OUT=${OUT:-$here/results/smpi-repeat}
 mkdir -p "$OUT"; tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 export OMP_NUM_THREADS=1
 smpi_hosts "$pf" > "$tmp/hosts"
-case $SCENE in airbag) args=$AIRBAG_ARGS; start=$AIRBAG_START ;; g12) args=$G12_ARGS; start=$G12_START ;;
-  *) echo "$0: unknown scene $SCENE" >&2; exit 1 ;; esac
+scene_args "$SCENE" || exit 1
 # shellcheck disable=SC2086
 "$PARASOL" gen "$SCENE" $args > "$tmp/deck.inp"
 # shellcheck disable=SC2086

@@ -72,8 +72,7 @@ row() {
 }
 
 for scene in $SCENES; do
-  case $scene in airbag) args=$AIRBAG_ARGS; start=$AIRBAG_START ;; g12) args=$G12_ARGS; start=$G12_START ;;
-    *) echo "unknown scene $scene" >&2; exit 1 ;; esac
+  scene_args "$scene" || exit 1
   # shellcheck disable=SC2086
   "$PARASOL" gen "$scene" $args > "$tmp/$scene.inp"
   # replaced only when it changes, and by a rename: another sweep into OUT may be reading it
