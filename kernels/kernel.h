@@ -70,6 +70,7 @@ typedef struct {
   real rho;         /* mass density (mass per volume) */
   int wrinkle;      /* 1: tension-field wrinkling model (*NO COMPRESSION) */
   real beta;        /* Kelvin-Voigt damping time (*DAMPING, BETA=): S_d = beta D_el dE/dt, 0: none */
+  real hourglass;   /* hourglass damping rate (*DAMPING, HOURGLASS=) [1/s], 0: none (M3D4 only) */
 } membrane_sec;
 
 /* The element's nodal velocities v[3n] and dv/du = cv (the integrator's gamma/(beta dt), 0 in
@@ -113,6 +114,18 @@ int membrane_stress_elem(int type, const real *X, const real *u, const membrane_
 
 /* Reference area of a membrane element (sum over Gauss points of detJ * w). */
 real membrane_area_elem(int type, const real *X);
+
+/* Hourglass damping of the M3D4 (*DAMPING, HOURGLASS=; docs/THEORY.md): the one pattern of
+ * nodal values of a 4-node quad that no field linear in its reference plane has. g is the
+ * unit vector Gamma = (1, -1, 1, -1) minus its projection on (1, x, y) at the four nodes (x,
+ * y in the element's mean plane): g . w = 0 for every linear w, so translations, rotations
+ * about the normal and uniform strain rates are not damped. KERN_OK, or KERN_INVERTED for a
+ * degenerate reference (no plane, nodes on a line). */
+int membrane_hourglass_mode(const real *X, real g[4]);
+/* With s = sqrt(c) g (c the element's coefficient, h m_e): r += s (s . v_k) for each component
+ * k of the nodal velocities v (12 values); with K, K += cv s s^T in each component's rows
+ * (row-major 12 x 12; cv = dv/du of the time integration). */
+void membrane_hourglass_force(const real s[4], const real *v, real cv, real *r, real *K);
 
 /* ---- cable (T3D2) ---- */
 typedef struct {

@@ -375,3 +375,68 @@ int membrane_force_elem_ref(int type, const real *X, const real *u, const membra
   }
   return KERN_OK;
 }
+
+/* ---------- hourglass damping (M3D4) ---------- */
+
+static real dot4(const real *a, const real *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]; }
+
+int membrane_hourglass_mode(const real *X, real g[4])
+{
+  /* the mean plane: e1 along the mean of the edges 1-2 and 4-3, n along the diagonals' cross
+   * product, e2 = n x e1; nodal coordinates (x, y) about the centroid */
+  real c[3], d1[3], d2[3], nr[3], n[3], e1r[3], e1[3], e2[3], ar[3], a[3];
+  for (int k = 0; k < 3; k++) {
+    c[k] = 0.25 * (X[k] + X[3 + k] + X[6 + k] + X[9 + k]);
+    d1[k] = X[6 + k] - X[k];
+    d2[k] = X[9 + k] - X[3 + k];
+    ar[k] = X[3 + k] - X[k] + X[6 + k] - X[9 + k];
+  }
+  nr[0] = d1[1] * d2[2] - d1[2] * d2[1];
+  nr[1] = d1[2] * d2[0] - d1[0] * d2[2];
+  nr[2] = d1[0] * d2[1] - d1[1] * d2[0];
+  const real size2 = dot3(d1, d1) + dot3(d2, d2);
+  if (!(size2 > 0) || !isfinite(size2) || !(dot3(nr, nr) > 1e-12 * size2 * size2)) return KERN_INVERTED;
+  if (kernel_unit_vector(nr, n) != KERN_OK || kernel_unit_vector(ar, a) != KERN_OK) return KERN_INVERTED;
+  const real an = dot3(a, n);
+  for (int k = 0; k < 3; k++) e1r[k] = a[k] - an * n[k];
+  if (kernel_unit_vector(e1r, e1) != KERN_OK) return KERN_INVERTED;
+  e2[0] = n[1] * e1[2] - n[2] * e1[1];
+  e2[1] = n[2] * e1[0] - n[0] * e1[2];
+  e2[2] = n[0] * e1[1] - n[1] * e1[0];
+  real x[4], y[4];
+  for (int q = 0; q < 4; q++) {
+    real r[3] = {X[3 * q] - c[0], X[3 * q + 1] - c[1], X[3 * q + 2] - c[2]};
+    x[q] = dot3(r, e1);
+    y[q] = dot3(r, e2);
+  }
+  /* Gram-Schmidt: (1,1,1,1)/2, then x, then y (both already orthogonal to the constant) */
+  real xx = dot4(x, x);
+  if (!(xx > 1e-12 * size2)) return KERN_INVERTED;
+  const real ix = 1 / sqrt(xx);
+  for (int q = 0; q < 4; q++) x[q] *= ix;
+  const real yx = dot4(y, x);
+  for (int q = 0; q < 4; q++) y[q] -= yx * x[q];
+  real yy = dot4(y, y);
+  if (!(yy > 1e-12 * size2)) return KERN_INVERTED;
+  const real iy = 1 / sqrt(yy);
+  for (int q = 0; q < 4; q++) y[q] *= iy;
+  const real G[4] = {0.5, -0.5, 0.5, -0.5};
+  const real gx = dot4(G, x), gy = dot4(G, y);   /* G . (1,1,1,1) = 0 */
+  for (int q = 0; q < 4; q++) g[q] = G[q] - gx * x[q] - gy * y[q];
+  const real gg = dot4(g, g);
+  if (!(gg > 1e-6)) return KERN_INVERTED;   /* >= 1/2 for any convex quad */
+  const real ig = 1 / sqrt(gg);
+  for (int q = 0; q < 4; q++) g[q] *= ig;
+  return KERN_OK;
+}
+
+void membrane_hourglass_force(const real s[4], const real *v, real cv, real *r, real *K)
+{
+  for (int k = 0; k < 3; k++) {
+    const real h = s[0] * v[k] + s[1] * v[3 + k] + s[2] * v[6 + k] + s[3] * v[9 + k];
+    for (int a = 0; a < 4; a++) r[3 * a + k] += s[a] * h;
+    if (K)
+      for (int a = 0; a < 4; a++)
+        for (int b = 0; b < 4; b++) K[(3 * a + k) * 12 + 3 * b + k] += cv * (s[a] * s[b]);
+  }
+}

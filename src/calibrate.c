@@ -70,7 +70,7 @@ static volatile double calib_sink;
 static double calib_time(int kind, int type, int wrinkle, double budget)
 {
   real X[27], u[27], r[27], K[729], mm[9];
-  membrane_sec ms = {2.068e8, 0.3, 3.048e-4, 94.25 / 9.81, wrinkle, 0};
+  membrane_sec ms = {2.068e8, 0.3, 3.048e-4, 94.25 / 9.81, wrinkle, 0, 0};
   cable_sec cs = {2.068e8, 4.65e-5, 94.25 / 9.81, 1, 0};
   unsigned char ws[9];
   int slack;

@@ -245,7 +245,7 @@ static const keyword_def deck_keywords[] = {
   [K_MATERIAL]  = {"MATERIAL", W_MODEL, DATA_NONE, NULL, 0, begin_material, NULL, NULL, {"NAME"}},
   [K_ELASTIC]   = {"ELASTIC", W_MODEL, DATA_ONE, "E, nu", MATOPT, begin_elastic, data_elastic, NULL, {"TYPE"}},
   [K_DENSITY]   = {"DENSITY", W_MODEL, DATA_ONE, "density", MATOPT, begin_material_option, data_density, NULL, {0}},
-  [K_DAMPING]   = {"DAMPING", W_MODEL, DATA_NONE, NULL, MATOPT, begin_damping, NULL, NULL, {"ALPHA", "BETA"}},
+  [K_DAMPING]   = {"DAMPING", W_MODEL, DATA_NONE, NULL, MATOPT, begin_damping, NULL, NULL, {"ALPHA", "BETA", "HOURGLASS"}},
   [K_NOCOMP]    = {"NO COMPRESSION", W_MODEL, DATA_NONE, NULL, MATOPT, begin_nocomp, NULL, NULL, {0}},
   [K_MEMSEC]    = {"MEMBRANE SECTION", W_MODEL, DATA_ONE, "thickness", 0, begin_section, data_section, NULL,
                    {"ELSET", "MATERIAL"}},
@@ -1485,15 +1485,20 @@ static int begin_elastic(deck *d)
 static int begin_damping(deck *d)
 {
   CALL(begin_material_option(d));
-  const char *va = param_get(d, "ALPHA"), *vb = param_get(d, "BETA");
-  if (!va && !vb) return ERR("*DAMPING needs ALPHA= (mass-proportional, 1/s) or BETA= (stiffness-proportional, s), or both");
-  real a = 0, b = 0;
+  const char *va = param_get(d, "ALPHA"), *vb = param_get(d, "BETA"), *vh = param_get(d, "HOURGLASS");
+  if (!va && !vb && !vh)
+    return ERR("*DAMPING needs ALPHA= (mass-proportional, 1/s), BETA= (stiffness-proportional, s) or HOURGLASS= "
+               "(M3D4 hourglass velocity, 1/s), or several");
+  real a = 0, b = 0, h = 0;
   if (va) CALL(parse_real(d, va, "damping ALPHA", &a));
   if (a < 0) return ERR("damping ALPHA=%s must be >= 0", rtxt(a).s);
   if (vb) CALL(parse_real(d, vb, "damping BETA", &b));
   if (b < 0) return ERR("damping BETA=%s must be >= 0", rtxt(b).s);
+  if (vh) CALL(parse_real(d, vh, "damping HOURGLASS", &h));
+  if (h < 0) return ERR("damping HOURGLASS=%s must be >= 0", rtxt(h).s);
   cur_mat(d)->damping = a;
   cur_mat(d)->damping_beta = b;
+  cur_mat(d)->damping_hourglass = h;
   return 0;
 }
 

@@ -28,7 +28,7 @@ static void block_fill_section(const model *m, elem_block *b)
   b->rho = mt ? mt->rho : 0.0;
   b->damping = mt ? mt->damping : 0.0;
   if (kernel_is_membrane(b->type)) {
-    b->ms = (membrane_sec){mt->E, mt->nu, s->value, mt->rho, mt->no_compression, mt->damping_beta};
+    b->ms = (membrane_sec){mt->E, mt->nu, s->value, mt->rho, mt->no_compression, mt->damping_beta, mt->damping_hourglass};
   } else if (b->type == ELEM_T3D2) {
     b->cs = (cable_sec){mt->E, s->value, mt->rho, mt->no_compression, mt->damping_beta};
   } else {

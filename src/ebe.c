@@ -46,9 +46,21 @@ int ebe_create(decomp *d, ebe_ctx **out)
   e->cv = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
   e->fscale = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
   e->geo = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
+  e->hg = ps_calloc((size_t)d->nblock + 1, sizeof(real *));
   for (int bi = 0; bi < d->nblock; bi++) {
     elem_block *b = &d->blocks[bi];
     if (b->type == ELEM_MASS) continue;  /* payloads: nodal mass only, no element matrix */
+    if (b->type == ELEM_M3D4 && b->ms.hourglass > 0) {
+      /* c = h m_e, the element's mass rho t A times the rate; stored as sqrt(c) g */
+      e->hg[bi] = ps_calloc((size_t)b->nelem * 4 + 1, sizeof(real));
+      for (lidx i = 0; i < b->nelem && e->hg[bi]; i++) {
+        const real *Xe = b->X + (size_t)i * b->ndof;
+        real g[4], *s = e->hg[bi] + 4 * (size_t)i;
+        const real c = b->ms.hourglass * b->ms.rho * b->ms.t * membrane_area_elem(b->type, Xe);
+        if (membrane_hourglass_mode(Xe, g) == KERN_OK && c > 0)
+          for (int q = 0; q < 4; q++) s[q] = sqrt(c) * g[q];
+      }
+    }
     /* the reference frame at each Gauss point, once (its square roots and divisions): an
      * M3D4 with wrinkling 417 -> 259 ns force only, 998 -> 841 ns with the tangent
      * (experiments/kernels bench), the airbag's membrane kernels 7.88 -> 6.68 s per rank;
@@ -81,10 +93,11 @@ int ebe_create(decomp *d, ebe_ctx **out)
   return PS_OK;
 }
 
-/* a membrane or cable block whose section has BETA damping */
+/* a membrane or cable block whose section has BETA damping, or an M3D4 block with HOURGLASS */
 static int block_damped(const elem_block *b)
 {
-  return kernel_is_membrane(b->type) ? b->ms.beta > 0 : b->type == ELEM_T3D2 && b->cs.beta > 0;
+  if (kernel_is_membrane(b->type)) return b->ms.beta > 0 || (b->type == ELEM_M3D4 && b->ms.hourglass > 0);
+  return b->type == ELEM_T3D2 && b->cs.beta > 0;
 }
 
 int ebe_set_rate(ebe_ctx *e, int on)
@@ -174,12 +187,12 @@ void ebe_destroy(ebe_ctx **ep)
   if (!e) return;
   free_loads(e);
   for (int bi = 0; bi < e->d->nblock; bi++) {
-    free(e->fscale[bi]); free(e->geo[bi]);
+    free(e->fscale[bi]); free(e->geo[bi]); free(e->hg[bi]);
     for (int k = 0; k < EBE_NSNAP; k++) if (e->snap[k]) free(e->snap[k][bi]);
     if (e->dmass) free(e->dmass[bi]);
   }
   for (int k = 0; k < EBE_NSNAP; k++) free(e->snap[k]);
-  free(e->fscale); free(e->geo); free(e->dmass); free(e->load_corner);
+  free(e->fscale); free(e->geo); free(e->hg); free(e->dmass); free(e->load_corner);
   free(e->pe); free(e->ce); free(e->cv); free(e->corner); free(e->corner9); free(e->thread_cpu);
   free(e->cell_out);
   free(e);
@@ -278,8 +291,9 @@ static real sumsq(const real *x, int n)
 
 /* geo: element i's reference geometry (ebe_ctx.geo), NULL to compute it from X */
 /* rt: the element's velocities for the damping stress (NULL: none) */
-static int membrane_elem(const elem_block *b, const real *geo, lidx i, const real *ue, const kern_rate *rt,
-                         real p, real wK, real *Fe, real *Ke, real *scale)
+/* hg: the element's sqrt(c) g of hourglass damping (NULL: none), with rt's velocities */
+static int membrane_elem(const elem_block *b, const real *geo, const real *hg, lidx i, const real *ue,
+                         const kern_rate *rt, real p, real wK, real *Fe, real *Ke, real *scale)
 {
   const real *Xe = b->X + (size_t)i * b->ndof;
   unsigned char *ws = b->wstate ? b->wstate + (size_t)i * b->ngp : NULL;
@@ -287,6 +301,7 @@ static int membrane_elem(const elem_block *b, const real *geo, lidx i, const rea
   int st = geo ? membrane_force_elem_rate(b->type, geo, ue, rt, &b->ms, b->sigma0[i], Fe, Ke, ws)
                : membrane_force_elem(b->type, Xe, ue, &b->ms, b->sigma0[i], Fe, Ke, ws);
   int nd = b->ndof;
+  if (hg && rt) membrane_hourglass_force(hg, rt->v, rt->cv, Fe, Ke);
   *scale = sumsq(Fe, nd);
   if (p != 0.0) {
     real fp[KERN_MAX_DOF], Kl[KERN_MAX_DOF * KERN_MAX_DOF];
@@ -384,6 +399,8 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
   }
 #endif
   lbsr *sc = want_K ? e->scatter : NULL;
+  static real hg_c = -1;
+  if (hg_c < 0) { const char *x = getenv("PARASOL_EXP_HG"); hg_c = x ? atof(x) : 0; }
   for (int t = 0; t < e->nthreads; t++) e->thread_cpu[t] = 0;
   if (sc) lbsr_zero(sc);   /* summed in the kernels' phases below */
   for (int bi = 0; bi < d->nblock; bi++) {
@@ -395,7 +412,7 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
     const real *pe = e->pe[bi], *ce = e->ce[bi], *cv = e->cv[bi];
     real *fs = e->fscale[bi];
     const int nd = b->ndof, cap = want_K ? e->capture : 0;
-    const real *geo = e->geo[bi];
+    const real *geo = e->geo[bi], *hg = e->hg[bi];
     const size_t gs = (size_t)membrane_geom_size(b->type);
     real *cap9 = cap ? e->corner9 + (size_t)(cap == EBE_CAPTURE_BLOCKS ? 9 : 3) * b->slot0 : NULL;
     if (want_K && !sc) stored_K(b);
@@ -419,8 +436,20 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
           if (c != 0.0 || rt) elem_local(b, i, v, ve);
           st = cable_elem(b, i, ue, ve, rt, c, cv ? cv + 3 * i : NULL, wK, cvel, Fe, Ke, &fs[i]);
         } else {
-          if (rt) elem_local(b, i, v, ve);
-          st = membrane_elem(b, geo ? geo + (size_t)i * gs : NULL, i, ue, rt, pe ? pe[i] : 0.0, wK, Fe, Ke, &fs[i]);
+          if (rt || (hg_c > 0 && v)) elem_local(b, i, v, ve);
+          st = membrane_elem(b, geo ? geo + (size_t)i * gs : NULL, hg ? hg + 4 * (size_t)i : NULL, i, ue, rt,
+                             pe ? pe[i] : 0.0, wK, Fe, Ke, &fs[i]);
+          if (hg_c > 0 && v && b->nnode == 4) {
+            static const real g4[4] = {0.5, -0.5, 0.5, -0.5};
+            for (int c = 0; c < 3; c++) {
+              real h = 0;
+              for (int a = 0; a < 4; a++) h += g4[a] * ve[3 * a + c];
+              for (int a = 0; a < 4; a++) Fe[3 * a + c] += wK * hg_c * g4[a] * h;
+              if (Ke)
+                for (int a = 0; a < 4; a++)
+                  for (int q = 0; q < 4; q++) Kt[(3 * a + c) * nd + 3 * q + c] += cvel * hg_c * g4[a] * g4[q];
+            }
+          }
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));

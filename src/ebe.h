@@ -34,6 +34,8 @@ typedef struct {
   ebe_load *loads;
   real **pe, **ce, **cv;  /* per block: pressure, drag coefficient, c*v_air per element (NULL: none) */
   real **fscale;          /* per block, per element: |R_e|^2 + |P_e|^2 of the last force pass */
+  real **hg;              /* per M3D4 block with HOURGLASS damping: per element sqrt(h m_e) g
+                           * (membrane_hourglass_mode; 0 for a degenerate reference), else NULL */
   real **geo;             /* per membrane block: each element's reference geometry (membrane_geom_elem),
                            * NULL where some element's reference is degenerate (then from X each time) */
   int nthreads;

@@ -17,6 +17,7 @@ typedef struct {
   real rho;                  /* *DENSITY (mass per volume), 0 if absent */
   real damping;              /* *DAMPING, ALPHA=d: C = d M, 0 if absent */
   real damping_beta;         /* *DAMPING, BETA=b: damping stress b D_el dE/dt (Kelvin-Voigt), 0 if absent */
+  real damping_hourglass;    /* *DAMPING, HOURGLASS=h: M3D4's hourglass velocity damped by h m_e [1/s], 0 if absent */
   int has_elastic;
   int no_compression;        /* *NO COMPRESSION */
 } material;

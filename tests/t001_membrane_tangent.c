@@ -5,7 +5,7 @@
  * at the same state (the regularized tangent; the geometric part is 0 with no stress). */
 #include "lib/kernel_util.h"
 
-static const membrane_sec sec0 = {1000.0, 0.3, 0.01, 1.0, 0, 0};
+static const membrane_sec sec0 = {1000.0, 0.3, 0.01, 1.0, 0, 0, 0};
 
 /* returns the relative error; asserts every Gauss point is in state want (-1: any) */
 static real fd_check(int type, const real *X, const real *u, const membrane_sec *s, real sigma0,

@@ -30,7 +30,7 @@ int main(void)
   for (int w = 0; w < 2; w++)
     for (int it = 0; it < ELEM_NMEMB; it++) {
       const int type = types[it], nn = kernel_nnode(type), nd = 3 * nn;
-      membrane_sec s = {2.0e8, 0.3, 3e-5, 900.0, w, 0};
+      membrane_sec s = {2.0e8, 0.3, 3e-5, 900.0, w, 0, 0};
       real Xl[27], X[27], u[27], u2[27], x[27], r[27], K[729], r2[27], K2[729], rr[27], KR[729];
       make_element(type, 0.3, 0.2, Q0, Xl, X);
       const real fscale = s.E * s.t;

@@ -23,7 +23,7 @@ int main(void)
   real eA1, eA2, sA1, sA2;
   principal2(E11, E22, E12, &eA1, &eA2);
   principal2(S11, S22, S12, &sA1, &sA2);
-  membrane_sec s = {E, nu, t, 1.0, 0, 0};
+  membrane_sec s = {E, nu, t, 1.0, 0, 0, 0};
   for (int pass = 0; pass < 2; pass++)
     for (int it = 0; it < ELEM_NMEMB; it++) {
       const int type = types[it], nn = kernel_nnode(type), ng = kernel_ngauss(type);

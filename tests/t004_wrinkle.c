@@ -11,7 +11,7 @@ int main(void)
 {
   const int *types = memb_types;
   const real Em = 1000.0, nu = 0.3;
-  membrane_sec s = {Em, nu, 0.01, 1.0, 1, 0};
+  membrane_sec s = {Em, nu, 0.01, 1.0, 1, 0, 0};
   const real I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   for (int it = 0; it < ELEM_NMEMB; it++) {
     const int type = types[it], nn = kernel_nnode(type), ng = kernel_ngauss(type);

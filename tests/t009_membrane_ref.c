@@ -17,7 +17,7 @@ int main(void)
     F[8] = 1;
     make_element(type, 0.3, 0.3 * rnd(), Q, Xl, X);
     deform(nn, F, Q, Xl, 0.01, u);
-    membrane_sec s = {1e4 * (1 + rnd() * 0.5), 0.25 + 0.25 * rnd(), 0.01, 1, trial % 2, 0};
+    membrane_sec s = {1e4 * (1 + rnd() * 0.5), 0.25 + 0.25 * rnd(), 0.01, 1, trial % 2, 0, 0};
     const real sg0 = trial % 4 < 2 ? 0.0 : 20 * rnd();
     const int a = membrane_force_elem(type, X, u, &s, sg0, r, K, w1);
     const int b = membrane_force_elem_ref(type, X, u, &s, sg0, r2, K2, w2);

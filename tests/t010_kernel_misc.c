@@ -58,7 +58,7 @@ int main(void)
       for (int a = 0; a < kernel_nnode(t); a++) EXPECT(fabs(N[a] - (a == b)) < 1e-15, "%s N_%d(node %d)", kernel_name(t), a, b);
     }
   }
-  membrane_sec s = {1000, 0.3, 0.01, 1, 1, 0};
+  membrane_sec s = {1000, 0.3, 0.01, 1, 1, 0, 0};
   real u[27] = {0}, r[27], K[729], f[27], E[27];
   const real Xt[9] = {0, 0, 0, 1, 1, 1, 2, 2, 2};
   EXPECT(membrane_force_elem(ELEM_M3D3, Xt, u, &s, 0, r, K, NULL) == KERN_INVERTED, "collinear T3");

@@ -51,7 +51,7 @@ int main(void)
     const char *nm = kernel_name(type);
     real Xl[27], X[27], u[27], sig[6], eps[6], pr[2], fr[3], want[6], wante[6];
     make_element(type, 0.3, 0.0, Q, Xl, X);
-    membrane_sec s = {Em, nu, 0.001, 100, 1, 0};
+    membrane_sec s = {Em, nu, 0.001, 100, 1, 0, 0};
     /* taut */
     const real F[9] = {1.1, 0.05, 0, 0, 1.05, 0, 0, 0, 1};
     deform(nn, F, Q, Xl, 0.0, u);
@@ -128,7 +128,7 @@ int main(void)
   }
   {
     const real Xt[9] = {0, 0, 0, 1, 1, 1, 2, 2, 2}, ut[9] = {0};
-    membrane_sec s = {Em, nu, 0.001, 100, 1, 0};
+    membrane_sec s = {Em, nu, 0.001, 100, 1, 0, 0};
     real sig[6];
     EXPECT(recover_membrane_elem(ELEM_M3D3, Xt, ut, &s, 0, sig, NULL, NULL, NULL) == KERN_INVERTED, "collinear T3 accepted");
     EXPECT(recover_membrane_elem(ELEM_T3D2, Xt, ut, &s, 0, sig, NULL, NULL, NULL) == KERN_INVERTED, "T3D2 as a membrane");

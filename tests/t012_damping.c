@@ -36,7 +36,7 @@ static void membranes(void)
       deform(nn, Fds[si], Q, Xl, 1e-4, u);
       for (int i = 0; i < nd; i++) { v[i] = 1e-6 * rnd(); dir[i] = rnd(); }
       const real cv = 50.0;
-      membrane_sec s0 = {2000.0, 0.3, 0.01, 1.0, 1, 0}, s1 = s0;
+      membrane_sec s0 = {2000.0, 0.3, 0.01, 1.0, 1, 0, 0}, s1 = s0;
       s1.beta = 1e-2;
       /* no damping: the undamped bits */
       real r0[NMAX], K0[NMAX * NMAX], r1[NMAX], K1[NMAX * NMAX];
@@ -71,7 +71,7 @@ static void membranes(void)
     const real rate = 3.0;
     real u[NMAX] = {0}, v[NMAX], r[NMAX];
     for (int a = 0; a < nn; a++) { v[3 * a] = rate * X[3 * a]; v[3 * a + 1] = 0; v[3 * a + 2] = 0; }
-    membrane_sec s = {2000.0, 0.3, 0.01, 1.0, 1, 0.02};
+    membrane_sec s = {2000.0, 0.3, 0.01, 1.0, 1, 0.02, 0};
     const kern_rate rt = {v, 0.0};
     membrane_force_elem_rate(type, geo, u, &rt, &s, 0.0, r, NULL, NULL);
     real pw = 0;

@@ -9,7 +9,7 @@ int main(void)
   td_expect_error("bogus", 0, NULL, "gen: unknown scene 'bogus' (scenes: airbag airbag-classic hencky catenary g12)");
   td_expect_error("airbag", ARGS("--nx", "4"),
                   "gen airbag: unknown key '--nx' (keys: --n --side --steps --dt --alpha --pressure --ramp "
-                  "--thickness --E --nu --density --damping --wrinkle --prestress --output-frequency --print --auto --error-tol --dt-max)");
+                  "--thickness --E --nu --density --damping --wrinkle --prestress --output-frequency --print --auto --error-tol --dt-max --hourglass)");
   td_expect_error("airbag", ARGS("--n", "abc"), "gen airbag: --n must be an even integer in [2, 4000], got 'abc'");
   td_expect_error("airbag", ARGS("--n", "7"), "gen airbag: --n must be an even integer in [2, 4000], got '7'");
   td_expect_error("airbag", ARGS("--n", "4x"), "gen airbag: --n must be an even integer in [2, 4000], got '4x'");

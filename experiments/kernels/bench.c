@@ -69,14 +69,14 @@ static real r_[27], K_[729], m_[9];
 
 static void k_membrane_f(int e, int type, int wr)
 {
-  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0};
+  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0, 0};
   unsigned char ws[9];
   membrane_force_elem(type, Xb[e], ub[e], &sec, 0, r_, NULL, ws);
   sink += r_[0];
 }
 static void k_membrane_fk(int e, int type, int wr)
 {
-  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0};
+  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0, 0};
   unsigned char ws[9];
   membrane_force_elem(type, Xb[e], ub[e], &sec, 0, r_, K_, ws);
   sink += r_[0] + K_[7];
@@ -91,7 +91,7 @@ static void k_membrane_geo(int e, int type, int wr, int withK)
     for (int k = 0; k < MAXB; k++) membrane_geom_elem(type, Xb[k], Gb[k]);
     gb_type = type;
   }
-  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0};
+  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0, 0};
   unsigned char ws[9];
   membrane_force_elem_geo(type, Gb[e], ub[e], &sec, 0, r_, withK ? K_ : NULL, ws);
   sink += r_[0] + (withK ? K_[7] : 0);
@@ -100,7 +100,7 @@ static void k_membrane_fg(int e, int type, int wr) { k_membrane_geo(e, type, wr,
 static void k_membrane_fkg(int e, int type, int wr) { k_membrane_geo(e, type, wr, 1); }
 static void k_membrane_fk_ref(int e, int type, int wr)
 {
-  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0};
+  membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, wr, 0, 0};
   membrane_force_elem_ref(type, Xb[e], ub[e], &sec, 0, r_, K_, NULL);
   sink += r_[0] + K_[7];
 }
@@ -203,7 +203,7 @@ int main(int argc, char **argv)
   make_batch(ELEM_M3D4, 1);
   real worst = 0;
   for (int e = 0; e < batch; e++) {
-    membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, 1, 0};
+    membrane_sec sec = {2.068e8, 0.3, 3.048e-5, 900, 1, 0, 0};
     static real r1[27], K1[729], r2[27], K2[729];
     membrane_force_elem(ELEM_M3D4, Xb[e], ub[e], &sec, 0, r1, K1, NULL);
     membrane_force_elem_ref(ELEM_M3D4, Xb[e], ub[e], &sec, 0, r2, K2, NULL);

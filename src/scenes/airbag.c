@@ -18,8 +18,10 @@
 #include "error.h"
 #include "scene_util.h"
 
+#define AIRBAG_HOURGLASS_AUTO 1e5   /* 1/s: *DAMPING, HOURGLASS= of --auto 1 */
+
 enum { A_N, A_SIDE, A_STEPS, A_DT, A_ALPHA, A_PRESSURE, A_RAMP, A_THICK, A_E, A_NU, A_RHO,
-       A_DAMP, A_WRINKLE, A_PRESTRESS, A_OUTFREQ, A_PRINT, A_AUTO, A_ERRTOL, A_DTMAX, A_NOPT };
+       A_DAMP, A_WRINKLE, A_PRESTRESS, A_OUTFREQ, A_PRINT, A_AUTO, A_ERRTOL, A_DTMAX, A_HOURGLASS, A_NOPT };
 
 static const scene_opt airbag_opts[A_NOPT] = {
     [A_N] = {"n", OPT_EVEN, 50, 2, 4000, 0, 0, "", "elements per sheet side (even: the mid-points are nodes)", NULL},
@@ -41,6 +43,7 @@ static const scene_opt airbag_opts[A_NOPT] = {
     [A_AUTO] = {"auto", OPT_INT, 0, 0, 1, 0, 0, "", "1: automatic increments from --dt (histories every --print x --dt of time); 0: the study's fixed increments (DIRECT)", NULL},
     [A_ERRTOL] = {"error-tol", OPT_REAL, 0, 0, 1, 0, 0, "", "with --auto 1: ERROR TOL of the increments (0: parasol's default)", NULL},
     [A_DTMAX] = {"dt-max", OPT_REAL, 0, 0, HUGE_VAL, 0, 0, "s", "with --auto 1: largest increment (0: the step time)", NULL},
+    [A_HOURGLASS] = {"hourglass", OPT_REAL, NAN, 0, HUGE_VAL, 0, 0, "1/s", "hourglass damping rate, *DAMPING HOURGLASS= (auto: 0 with fixed increments, the study's model; 1e5 with --auto 1)", NULL},
 };
 
 static int airbag_joined(int i, int j, int nx, int ny)
@@ -78,7 +81,13 @@ static int airbag_write(const double *v, FILE *out)
 
   fprintf(out, "*MATERIAL, NAME=FABRIC\n*ELASTIC\n%s, %s\n*DENSITY\n%s\n", scene_fmt(b[0], v[A_E]),
           scene_fmt(b[1], v[A_NU]), scene_fmt(b[2], v[A_RHO]));
-  if (v[A_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[A_DAMP]));
+  /* the automatic variant damps the M3D4's hourglass velocity (docs/SCENES.md: 2.2x fewer Newton
+   * iterations on the inflation, within 6e-4 of the study's model's reference history) */
+  const double hg = isnan(v[A_HOURGLASS]) ? (v[A_AUTO] > 0 ? AIRBAG_HOURGLASS_AUTO : 0.0) : v[A_HOURGLASS];
+  if (v[A_DAMP] > 0 && hg > 0)
+    fprintf(out, "*DAMPING, ALPHA=%s, HOURGLASS=%s\n", scene_fmt(b[0], v[A_DAMP]), scene_fmt(b[1], hg));
+  else if (v[A_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[A_DAMP]));
+  else if (hg > 0) fprintf(out, "*DAMPING, HOURGLASS=%s\n", scene_fmt(b[0], hg));
   if (v[A_WRINKLE] > 0) fprintf(out, "*NO COMPRESSION\n");
   fprintf(out, "*MEMBRANE SECTION, ELSET=BAG, MATERIAL=FABRIC\n%s\n", scene_fmt(b[0], v[A_THICK]));
   fprintf(out, "*BOUNDARY\n%lld, 1, 1\n%lld, 3, 3\n%lld, 1, 1\n%lld, 3, 3\n%lld, 2, 3\n",
