@@ -95,7 +95,10 @@ cmp -s "$T/k1/history-END.csv" "$T/k2/history-END.csv" || fail "restart: histori
 # parallel = serial, threads bitwise, with automatic increments
 # (with bjacobi: amg, the automatic increments' default, builds a hierarchy that depends on the
 # partition, so its solves agree across rank counts to their tolerance only; t420 checks amg)
-"$PARASOL" gen airbag --n 8 --steps 40 --auto 1 --print 1 | sed 's/^\*STEP/*SOLVER, PRECONDITIONER=BJACOBI\n*STEP/' > "$T/b.inp" ||
+# (--hourglass 0: the scene's hourglass damping converges this bag in fewer Newton iterations,
+# whose last iterates lie closer to NEWTON TOL, so at the default tolerances 3 ranks agree with
+# 1 to 4e-6 there, to 1e-15 with tight ones: t437)
+"$PARASOL" gen airbag --n 8 --steps 40 --auto 1 --hourglass 0 --print 1 | sed 's/^\*STEP/*SOLVER, PRECONDITIONER=BJACOBI\n*STEP/' > "$T/b.inp" ||
   fail "gen airbag"
 export OMP_WAIT_POLICY=PASSIVE
 "$PARASOL" run "$T/b.inp" --quiet --out "$T/b1" --threads 1 || fail "airbag 1 thread"

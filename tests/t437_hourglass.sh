@@ -3,7 +3,7 @@
 #    tolerances) takes a different history with --hourglass 1e5 than with 0;
 #  - its dissipation is in energy.csv's damping work: the balance closes to 1e-9 of the
 #    external work at every row (alpha = 0's trapezoidal works are exact, as without it);
-#  - 1, 2 and 4 threads write byte-identical histories; 2 ranks agree with 1 to 1e-9 relative;
+#  - 1, 2 and 4 threads write byte-identical histories; 2 and 3 ranks agree with 1 to 1e-9 relative;
 #  - a static step ignores it: a static Hencky disc with *DENSITY and HOURGLASS= writes the bits
 #    of the same deck without HOURGLASS=;
 #  - it moves no equilibrium: the classic airbag by damped dynamics (gen airbag-classic, 0.15 s)
@@ -26,12 +26,14 @@ cmp -s "$T/h1/history-CENTER.csv" "$T/h2/history-CENTER.csv" || fail "2 threads:
 cmp -s "$T/h1/history-CENTER.csv" "$T/h4/history-CENTER.csv" || fail "4 threads: another history"
 awk -F, 'NR > 1 { b = $6 < 0 ? -$6 : $6; if ($4 > 0 && b > 1e-9 * $4) { print "row " NR ": balance " $6 " of " $4; exit 1 } n++ }
   END { if (n < 40) { print n " rows"; exit 1 } }' "$T/h1/energy.csv" || fail "the energy balance does not close with HOURGLASS"
-OMP_NUM_THREADS=1 timeout 120 mpirun --oversubscribe -np 2 "$PARASOL" run "$T/a1e5.inp" --out "$T/p2" --quiet --threads 1 ||
-  fail "hourglass run on 2 ranks"
-awk -F, 'NR == FNR { if (FNR > 1) { for (c = 3; c <= 5; c++) { r[FNR, c] = $c; a = $c < 0 ? -$c : $c; if (a > m) m = a } } n1 = FNR; next }
-  FNR > 1 { for (c = 3; c <= 5; c++) { d = $c - r[FNR, c]; if (d < 0) d = -d; if (d > e) e = d } n2 = FNR }
-  END { if (n1 != n2 || e > 1e-9 * m) { printf "rows %d / %d, max difference %.3e of %.3e\n", n1, n2, e, m; exit 1 } }' \
-  "$T/h1/history-CENTER.csv" "$T/p2/history-CENTER.csv" || fail "2 ranks against 1"
+for np in 2 3; do
+  OMP_NUM_THREADS=1 timeout 120 mpirun --oversubscribe -np $np "$PARASOL" run "$T/a1e5.inp" --out "$T/p$np" --quiet --threads 1 ||
+    fail "hourglass run on $np ranks"
+  awk -F, 'NR == FNR { if (FNR > 1) { for (c = 3; c <= 5; c++) { r[FNR, c] = $c; a = $c < 0 ? -$c : $c; if (a > m) m = a } } n1 = FNR; next }
+    FNR > 1 { for (c = 3; c <= 5; c++) { d = $c - r[FNR, c]; if (d < 0) d = -d; if (d > e) e = d } n2 = FNR }
+    END { if (n1 != n2 || e > 1e-9 * m) { printf "rows %d / %d, max difference %.3e of %.3e\n", n1, n2, e, m; exit 1 } }' \
+    "$T/h1/history-CENTER.csv" "$T/p$np/history-CENTER.csv" || fail "$np ranks against 1"
+done
 
 # static: ignored
 "$PARASOL" gen hencky --n 4 > "$T/k.inp" || fail "gen hencky"

@@ -8,6 +8,8 @@
 # 1e-4 s. Every run prints the two sheet centres (nset CENTER) every 1e-3 s of time, as the
 # study's deck does; the error of a run is the largest |u3 - u3_ref| over those 50 times and
 # both centres, over the reference's largest |u3|.
+# Runs: fixed-DT (the study's deck at increment DT), auto-TOL (gen airbag --auto 1 at ERROR TOL
+# TOL: the scene's hourglass damping, HOURGLASS=1e5), plain-TOL (the same without it).
 # Writes results/airbag.csv (one row per run: command, machine, date, commit and the figures;
 # newton_all counts the iterations of rejected and cut-back attempts too, newton_per_inc is
 # the accepted increments' own),
@@ -15,7 +17,7 @@
 # Wall times mean something only on an idle machine with NP <= cores.
 set -u
 cd "$(dirname "$0")"
-RUNS=${RUNS:-fixed-1e-4 fixed-2e-4 auto-0.05 auto-0.02 auto-0.01 auto-0.005}
+RUNS=${RUNS:-fixed-1e-4 fixed-2e-4 auto-0.05 auto-0.02 auto-0.01 auto-0.005 plain-0.05}
 . ./common.sh
 scratch airbag
 mkdir -p results
@@ -40,6 +42,7 @@ for r in $RUNS; do
   case $kind in
     fixed) args="--dt $x --steps $(awk -v x="$x" 'BEGIN { printf "%.0f", 0.05 / x }') --print $(awk -v x="$x" 'BEGIN { printf "%.0f", 1e-3 / x }')" ;;
     auto) args="--auto 1 --error-tol $x --print 10" ;;
+    plain) args="--auto 1 --error-tol $x --print 10 --hourglass 0" ;;
     *) echo "$0: unknown run $r" >&2; exit 64 ;;
   esac
   # shellcheck disable=SC2086

@@ -34,6 +34,7 @@ ab=$OUT/airbag.csv
 [ -s "$ab" ] || { echo "$0: $ab missing" >&2; exit 1; }
 awk -F, 'NR > 1 && $6 == 0 && $5 ~ /^fixed/ { print $15 "," $7 "," $5 }' "$ab" > "$PLOTS/airbag-fixed.tmp"
 awk -F, 'NR > 1 && $6 == 0 && $5 ~ /^auto/ { print $15 "," $7 "," $5 }' "$ab" > "$PLOTS/airbag-auto.tmp"
+awk -F, 'NR > 1 && $6 == 0 && $5 ~ /^plain/ { print $15 "," $7 "," $5 }' "$ab" > "$PLOTS/airbag-plain.tmp"
 gnuplot <<G
 $(term 800 560)
 load '$STYLE'
@@ -43,8 +44,10 @@ set logscale xy; set xlabel 'largest centre-deflection error / largest deflectio
 set ylabel 'wall [s]'; set key top right
 plot '$PLOTS/airbag-fixed.tmp' using 1:2 with linespoints pt 7 title 'fixed increments (DIRECT)', \
      '' using 1:2:3 with labels offset 1,1 notitle, \
-     '$PLOTS/airbag-auto.tmp' using 1:2 with linespoints pt 5 title 'automatic increments (ERROR TOL)', \
-     '' using 1:2:3 with labels offset 1,-1 notitle
+     '$PLOTS/airbag-auto.tmp' using 1:2 with linespoints pt 5 title 'automatic increments (ERROR TOL), HOURGLASS=1e5', \
+     '' using 1:2:3 with labels offset 1,-1 notitle, \
+     '$PLOTS/airbag-plain.tmp' using 1:2 with points pt 9 title 'automatic, no hourglass damping', \
+     '' using 1:2:3 with labels offset 1,1 notitle
 G
-rm -f "$PLOTS/airbag-fixed.tmp" "$PLOTS/airbag-auto.tmp"
+rm -f "$PLOTS/airbag-fixed.tmp" "$PLOTS/airbag-auto.tmp" "$PLOTS/airbag-plain.tmp"
 sidecar "$PLOTS/airbag.png" "$ab"
