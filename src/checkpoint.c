@@ -102,6 +102,7 @@ unsigned long long checkpoint_fingerprint(const model *m)
   for (int i = 0; i < m->nmat; i++) {
     const material *t = &m->mats[i];
     FNV_VAL(h, t->E); FNV_VAL(h, t->nu); FNV_VAL(h, t->rho); FNV_VAL(h, t->damping);
+    FNV_VAL(h, t->damping_beta); FNV_VAL(h, t->damping_hourglass);
     FNV_VAL(h, t->has_elastic); FNV_VAL(h, t->no_compression);
   }
   FNV_VAL(h, m->nsec);

@@ -39,7 +39,7 @@ typedef struct {
 } ckpt_meta;
 
 #define CKPT_MAGIC 0x4b43504c4f534150ULL /* "PASOLPCK" */
-#define CKPT_VERSION 2                   /* 1: no checksum, no header_bytes */
+#define CKPT_VERSION 3                   /* 1: no checksum, no header_bytes; 2: no BETA or HOURGLASS in the fingerprint */
 #define CKPT_MAX_RANKS (1 << 24)         /* a writer's rank count beyond this is a corrupt header */
 
 typedef struct {

@@ -5,7 +5,7 @@
  * checks stand between them and the time loop, dt = NaN, dt < 0, t = 1e9, nframe = 0,
  * a 1e8-byte history, total_inc = -5 (fired the kill test hook), inc > total_inc, 0 and 2^40 ranks,
  * step 8 of 1, 65 histories, a NaN displacement; a cut file, an empty one, a wrong magic, version 1,
- * /dev/zero; and the fingerprint: a changed E and a changed *NODE PRINT frequency are
+ * /dev/zero; and the fingerprint: a changed E, a changed *NODE PRINT frequency and HOURGLASS= added are
  * "a different deck" (issue 24 item 6; all but the first two were accepted before). */
 /* NP: 1 */
 #include "lib/run_util.h"
@@ -17,12 +17,14 @@ static char deck[512], out[512], cp[512], bad[512];
 static unsigned char *img;
 static size_t img_n;
 
-static void gen(const char *path, const char *E, const char *print)
+/* gen airbag --n 2 --steps 10 --output-frequency 5 --print PRINT [KEY VALUE] */
+static void gen_kv(const char *path, const char *print, const char *key, const char *value)
 {
-  const char *args[] = {"--n", "2", "--steps", "10", "--output-frequency", "5", "--print", print, "--E", E};
+  const char *args[] = {"--n", "2", "--steps", "10", "--output-frequency", "5", "--print", print, key, value};
   FILE *f = fopen(path, "w");
-  if (!f || scene_generate("airbag", E ? 10 : 8, (char **)args, f) != 0 || fclose(f) != 0) FAIL("gen airbag: %s", ps_errmsg());
+  if (!f || scene_generate("airbag", key ? 10 : 8, (char **)args, f) != 0 || fclose(f) != 0) FAIL("gen airbag: %s", ps_errmsg());
 }
+static void gen(const char *path, const char *E, const char *print) { gen_kv(path, print, E ? "--E" : NULL, E); }
 
 static unsigned char *slurp(const char *path, size_t *n)
 {
@@ -118,7 +120,7 @@ int main(int argc, char **argv)
   CASE("65 histories", META(nhist), int, 65, "nhist = 65");
   CASE("0 ranks", offsetof(ckpt_header, nranks), long long, 0LL, "corrupt checkpoint header: 0 ranks");
   CASE("2^40 ranks", offsetof(ckpt_header, nranks), long long, 1LL << 40, "corrupt checkpoint header: 1099511627776 ranks");
-  CASE("version 1", offsetof(ckpt_header, version), unsigned long long, 1ULL, "checkpoint version 1, this parasol reads 2");
+  CASE("version 1", offsetof(ckpt_header, version), unsigned long long, 1ULL, "checkpoint version 1, this parasol reads 3");
   CASE("a NaN displacement", img_n - 12 * sizeof(double), double, NAN, "has a non-finite displacement");
   refused("an empty file", img, 0, "is not a parasol checkpoint", deck);
   ps_error_clear();
@@ -133,6 +135,9 @@ int main(int argc, char **argv)
   snprintf(other, sizeof other, "%s/otherprint.inp", dir);
   gen(other, NULL, "2");
   refused("a changed *NODE PRINT frequency", img, img_n, "written for a different deck", other);
+  snprintf(other, sizeof other, "%s/otherhg.inp", dir);
+  gen_kv(other, "1", "--hourglass", "1e5");
+  refused("a material with HOURGLASS=", img, img_n, "written for a different deck", other);
   free(img);
   MPI_Finalize();
   return 0;
