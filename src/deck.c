@@ -322,9 +322,10 @@ static int derr(deck *d, int line, const char *fmt, ...)
 #define ERR(...) derr(d, d->line, __VA_ARGS__)
 
 /* A warning that does not stop the reading: "parasol: warning: FILE:LINE: ..." on stderr
- * (the deck is read on rank 0 only, so it is printed once). */
-static void dwarn(deck *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void dwarn(deck *d, const char *fmt, ...)
+ * (the deck is read on rank 0 only, so it is printed once); dwarn_at names line `line` of
+ * the deck, dwarn the line being read. */
+static void dwarn_at(deck *d, int line, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void dwarn_at(deck *d, int line, const char *fmt, ...)
 {
   char msg[1024];
   va_list ap;
@@ -332,9 +333,10 @@ static void dwarn(deck *d, const char *fmt, ...)
   vsnprintf(msg, sizeof msg, fmt, ap);
   va_end(ap);
   int f, l;
-  deck_loc(d, d->line, &f, &l);
+  deck_loc(d, line, &f, &l);
   fprintf(stderr, "parasol: warning: %s:%d: %s\n", d->files[f], l, msg);
 }
+#define dwarn(d, ...) dwarn_at((d), (d)->line, __VA_ARGS__)
 
 /* Keep the message of a failed call (rc from derr/ps_error, or DECK_STOP when it is
  * already kept). Returns 1 when the reader must stop: the error limit, or DECK_STOP. */
@@ -1215,6 +1217,17 @@ static int model_finish(deck *d)
       } else {
         m->esec[e] = k;
       }
+    }
+    /* HOURGLASS= damps the M3D4's mode only: say so where a section gives it to others */
+    if (s->kind == SEC_MEMBRANE && s->material >= 0 && m->mats[s->material].damping_hourglass > 0) {
+      gidx other = 0;
+      int ot = -1;
+      for (gidx i = 0; i < es->n; i++)
+        if (is_membrane(m->etype[es->idx[i]]) && m->etype[es->idx[i]] != ELEM_M3D4) { other++; ot = m->etype[es->idx[i]]; }
+      if (other > 0)
+        dwarn_at(d, line, "material '%s' has *DAMPING, HOURGLASS=, which damps M3D4 elements only: %lld %s element(s) "
+                          "of this section are not damped by it (docs/THEORY.md \"Hourglass damping\")",
+                 m->mats[s->material].name, (long long)other, kernel_name(ot));
     }
   }
   /* after a section error its elements would be reported again as having none */

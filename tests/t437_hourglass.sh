@@ -5,7 +5,8 @@
 #    external work at every row (alpha = 0's trapezoidal works are exact, as without it);
 #  - 1, 2 and 4 threads write byte-identical histories; 2 and 3 ranks agree with 1 to 1e-9 relative;
 #  - a static step ignores it: a static Hencky disc with *DENSITY and HOURGLASS= writes the bits
-#    of the same deck without HOURGLASS=;
+#    of the same deck without HOURGLASS=; on M3D9 elements the reader warns, naming the
+#    section's line (only M3D4 has the mode), and an M3D4 deck gets no warning;
 #  - it moves no equilibrium: the classic airbag by damped dynamics (gen airbag-classic, 0.15 s)
 #    with HOURGLASS=1e5 ends within 0.5 % of the reference 0.2167 m, as without it;
 #  - gen airbag writes HOURGLASS=1e5 with --auto 1 and none with fixed increments (the study's).
@@ -43,6 +44,15 @@ awk '{ print } toupper($0) ~ /^\*DENSITY/ { getline; print; print "*DAMPING, HOU
 grep -q '^\*DAMPING, HOURGLASS=1e5$' "$T/k1.inp" || fail "hencky deck: no HOURGLASS line"
 for k in k0 k1; do timeout 120 "$PARASOL" run "$T/$k.inp" --out "$T/$k" --quiet --threads 1 || fail "hencky $k"; done
 for f in "$T"/k0/history-*.csv; do cmp -s "$f" "$T/k1/$(basename "$f")" || fail "static: HOURGLASS changed $(basename "$f")"; done
+# other membrane types: a warning naming the section's line and what is not damped
+timeout 120 "$PARASOL" run "$T/k1.inp" --out "$T/k1w" --quiet --threads 1 2> "$T/k1.err" || fail "hencky k1 again"
+! grep -q "HOURGLASS" "$T/k1.err" || fail "an M3D4 deck warned: $(cat "$T/k1.err")"
+"$PARASOL" gen hencky --n 4 --type M3D9 > "$T/q.inp" || fail "gen hencky M3D9"
+awk '{ print } toupper($0) ~ /^\*ELASTIC/ { getline; print; print "*DENSITY"; print "1000"; print "*DAMPING, HOURGLASS=1e5" }' "$T/q.inp" > "$T/q1.inp"
+sl=$(grep -n '^\*MEMBRANE SECTION' "$T/q1.inp" | head -n 1 | cut -d: -f1)
+timeout 120 "$PARASOL" run "$T/q1.inp" --out "$T/q1" --quiet --threads 1 2> "$T/q1.err" || fail "hencky M3D9 with HOURGLASS"
+grep -q "^parasol: warning: $T/q1.inp:$sl: material '.*' has \*DAMPING, HOURGLASS=, which damps M3D4 elements only: [0-9]* M3D9 element" "$T/q1.err" ||
+  fail "M3D9 with HOURGLASS: no warning at line $sl: $(cat "$T/q1.err")"
 
 # the classic airbag's equilibrium
 "$PARASOL" gen airbag-classic > "$T/c.inp" || fail "gen airbag-classic"
