@@ -1202,10 +1202,13 @@ static int model_finish(deck *d)
     }
     const set *es = &m->elsets[s->elset];
     int told = 0;   /* one message per section */
+    gidx not_q4 = 0;   /* membranes other than M3D4, for HOURGLASS= below */
+    int not_q4_type = -1;
     for (gidx i = 0; i < es->n; i++) {
       gidx e = es->idx[i];
       int t = m->etype[e];
       int ok = s->kind == SEC_MEMBRANE ? is_membrane(t) : s->kind == SEC_SOLID ? t == ELEM_T3D2 : t == ELEM_MASS;
+      if (ok && s->kind == SEC_MEMBRANE && t != ELEM_M3D4) { not_q4++; not_q4_type = t; }
       if (!ok) {
         if (!told++)
           NOTE(derr(d, line, "%s covers element %lld of type %s; use %s for it", secname[s->kind],
@@ -1219,16 +1222,10 @@ static int model_finish(deck *d)
       }
     }
     /* HOURGLASS= damps the M3D4's mode only: say so where a section gives it to others */
-    if (s->kind == SEC_MEMBRANE && s->material >= 0 && m->mats[s->material].damping_hourglass > 0) {
-      gidx other = 0;
-      int ot = -1;
-      for (gidx i = 0; i < es->n; i++)
-        if (is_membrane(m->etype[es->idx[i]]) && m->etype[es->idx[i]] != ELEM_M3D4) { other++; ot = m->etype[es->idx[i]]; }
-      if (other > 0)
-        dwarn_at(d, line, "material '%s' has *DAMPING, HOURGLASS=, which damps M3D4 elements only: %lld %s element(s) "
-                          "of this section are not damped by it (docs/THEORY.md \"Hourglass damping\")",
-                 m->mats[s->material].name, (long long)other, kernel_name(ot));
-    }
+    if (not_q4 > 0 && s->material >= 0 && m->mats[s->material].damping_hourglass > 0)
+      dwarn_at(d, line, "material '%s' has *DAMPING, HOURGLASS=, which damps M3D4 elements only: %lld %s element(s) "
+                        "of this section are not damped by it (docs/THEORY.md \"Hourglass damping\")",
+               m->mats[s->material].name, (long long)not_q4, kernel_name(not_q4_type));
   }
   /* after a section error its elements would be reported again as having none */
   if (!d->nerr) CALL(unsectioned_report(d));

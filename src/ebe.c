@@ -399,8 +399,6 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
   }
 #endif
   lbsr *sc = want_K ? e->scatter : NULL;
-  static real hg_c = -1;
-  if (hg_c < 0) { const char *x = getenv("PARASOL_EXP_HG"); hg_c = x ? atof(x) : 0; }
   for (int t = 0; t < e->nthreads; t++) e->thread_cpu[t] = 0;
   if (sc) lbsr_zero(sc);   /* summed in the kernels' phases below */
   for (int bi = 0; bi < d->nblock; bi++) {
@@ -436,20 +434,9 @@ int ebe_force_for_elems(ebe_ctx *e, const real *u, const real *v, real wK, real 
           if (c != 0.0 || rt) elem_local(b, i, v, ve);
           st = cable_elem(b, i, ue, ve, rt, c, cv ? cv + 3 * i : NULL, wK, cvel, Fe, Ke, &fs[i]);
         } else {
-          if (rt || (hg_c > 0 && v)) elem_local(b, i, v, ve);
+          if (rt) elem_local(b, i, v, ve);
           st = membrane_elem(b, geo ? geo + (size_t)i * gs : NULL, hg ? hg + 4 * (size_t)i : NULL, i, ue, rt,
                              pe ? pe[i] : 0.0, wK, Fe, Ke, &fs[i]);
-          if (hg_c > 0 && v && b->nnode == 4) {
-            static const real g4[4] = {0.5, -0.5, 0.5, -0.5};
-            for (int c = 0; c < 3; c++) {
-              real h = 0;
-              for (int a = 0; a < 4; a++) h += g4[a] * ve[3 * a + c];
-              for (int a = 0; a < 4; a++) Fe[3 * a + c] += wK * hg_c * g4[a] * h;
-              if (Ke)
-                for (int a = 0; a < 4; a++)
-                  for (int q = 0; q < 4; q++) Kt[(3 * a + c) * nd + 3 * q + c] += cvel * hg_c * g4[a] * g4[q];
-            }
-          }
         }
         if (st > worst) worst = st;
         memcpy(corner + (size_t)i * nd, Fe, (size_t)nd * sizeof(real));

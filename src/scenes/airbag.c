@@ -84,10 +84,12 @@ static int airbag_write(const double *v, FILE *out)
   /* the automatic variant damps the M3D4's hourglass velocity (docs/SCENES.md: 2.2x fewer Newton
    * iterations on the inflation, within 6e-4 of the study's model's reference history) */
   const double hg = isnan(v[A_HOURGLASS]) ? (v[A_AUTO] > 0 ? AIRBAG_HOURGLASS_AUTO : 0.0) : v[A_HOURGLASS];
-  if (v[A_DAMP] > 0 && hg > 0)
-    fprintf(out, "*DAMPING, ALPHA=%s, HOURGLASS=%s\n", scene_fmt(b[0], v[A_DAMP]), scene_fmt(b[1], hg));
-  else if (v[A_DAMP] > 0) fprintf(out, "*DAMPING, ALPHA=%s\n", scene_fmt(b[0], v[A_DAMP]));
-  else if (hg > 0) fprintf(out, "*DAMPING, HOURGLASS=%s\n", scene_fmt(b[0], hg));
+  if (v[A_DAMP] > 0 || hg > 0) {
+    fputs("*DAMPING", out);
+    if (v[A_DAMP] > 0) fprintf(out, ", ALPHA=%s", scene_fmt(b[0], v[A_DAMP]));
+    if (hg > 0) fprintf(out, ", HOURGLASS=%s", scene_fmt(b[0], hg));
+    fputc('\n', out);
+  }
   if (v[A_WRINKLE] > 0) fprintf(out, "*NO COMPRESSION\n");
   fprintf(out, "*MEMBRANE SECTION, ELSET=BAG, MATERIAL=FABRIC\n%s\n", scene_fmt(b[0], v[A_THICK]));
   fprintf(out, "*BOUNDARY\n%lld, 1, 1\n%lld, 3, 3\n%lld, 1, 1\n%lld, 3, 3\n%lld, 2, 3\n",
